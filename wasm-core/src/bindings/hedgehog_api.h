@@ -1,0 +1,98 @@
+// The core's public face: a small C API over plain row-major double arrays, the same for the
+// WebAssembly module (exported as _hh_*) and for native tests. Every function that can fail
+// returns 0 on success or a non-zero hh_status, and hh_last_error() then says why.
+// Shapes: K = (N+1)^2 coefficient rows of 3, M sample rows of 3, n direction rows of 3.
+#pragma once
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum hh_status {
+  HH_OK = 0,
+  HH_BAD_ARGUMENT = 1,  // a size, index, or parameter out of range, or a non-finite value
+  HH_NOT_CONVERGED = 2  // a factorisation failed (matrix not positive definite)
+};
+
+const char* hh_last_error(void);
+
+// --- spherical harmonics and samples ------------------------------------------------------
+int hh_sh_count(int degree);
+// out: n x K basis values at the directions (normalised inside).
+int hh_sh_eval(int degree, const double* dirs, int n, double* out);
+// The textbook definition (trig and factorials); slow, for tests and the naive baseline.
+int hh_sh_eval_definition(int degree, const double* dirs, int n, double* out);
+// out: n x 3, the field sum_k Y_k(d) coeffs[k] at each direction.
+int hh_field_eval(int degree, const double* coeffs, const double* dirs, int n, double* out);
+// out: M x 3 Fibonacci directions.
+int hh_samples(int count, double* out);
+
+// --- the fit (HedgehogAD eq. 2-3) and the edits of model.md ---------------------------------
+// A fitter holds Y (M x K) and, per lambda, G = (Y Y^T + lambda I)^-1 and P = Y^T G. Handles
+// are small positive ints; the factorisation for one (M, N, lambda) is built on first use and
+// cached inside the module, so creating a second fitter with the same numbers is cheap.
+int hh_fitter_create(int samples, int degree, double lambda);  // > 0, or 0 on failure
+void hh_fitter_destroy(int fitter);
+
+enum hh_edit_op {
+  HH_OP_SCALE = 0,   // params[0] = factor > 0
+  HH_OP_ROTATE = 1,  // params[0..3) = unit axis (body frame), params[3] = angle (rad)
+  HH_OP_SET = 2,     // params[0..3) = vector
+  HH_OP_SMOOTH = 3,  // params[0] = strength in [0, 1]
+  HH_OP_RESET = 4    // no params; uses origin_arrows
+};
+
+// Apply one edit to the field with coefficients A (K x 3) and arrows C = Y A (M x 3).
+// indices: the selection S (distinct, 0..M-1), weights in (0, 1] or NULL for all 1.
+// origin_arrows (M x 3) is needed by HH_OP_RESET only (may be NULL otherwise).
+// Writes A' (K x 3) and the new arrows Y A' (M x 3); on failure writes nothing.
+int hh_edit(int fitter, const double* A, const double* C, const double* origin_arrows,
+            int op, const double* params, const int* indices, const double* weights,
+            int selected, double* A_out, double* C_out);
+// The same edit fitted by the paper's dense form (Y^T Y + lambda I)^-1 (Y^T C_edited +
+// lambda A): the reference for tests and the fit_direct_ms baseline. lambda must be > 0.
+int hh_edit_dense(int fitter, const double* A, const double* C, const double* origin_arrows,
+                  int op, const double* params, const int* indices, const double* weights,
+                  int selected, double* A_out, double* C_out);
+// Fit a whole field from target arrows (M x 3) starting from A = 0 (all samples selected):
+// how presets get their coefficients. Writes A (K x 3) and Y A (M x 3).
+int hh_fit_arrows(int fitter, const double* target_arrows, double* A_out, double* C_out);
+// C = Y A for the fitter's samples.
+int hh_arrows(int fitter, const double* A, double* C_out);
+
+// --- simulation (OmniAD loads, rotational drag, RK4, ground contact) ------------------------
+// params layout (HH_SIM_PARAMS doubles):
+//   [0] mass, [1..10) inertia 3x3 row-major, [10] air density, [11..14) wind,
+//   [14..17) rotational drag c_rot, [17..20) gravity, [20..23) position,
+//   [23..27) orientation quaternion x y z w, [27..30) velocity, [30..33) angular velocity
+//   (body frame), [33] duration, [34] dt, [35] fps, [36] ground height.
+enum { HH_SIM_PARAMS = 37, HH_FRAME_VALUES = 23 };
+// One frame is HH_FRAME_VALUES doubles, in the CSV order of formats.md:
+//   t, px py pz, qx qy qz qw, vx vy vz, wx wy wz, dx dy dz, fx fy fz (world), tx ty tz (body).
+enum hh_sim_end { HH_END_DURATION = 0, HH_END_GROUND = 1, HH_END_DIVERGED = 2 };
+enum hh_sim_mode { HH_SIM_FAST = 0, HH_SIM_EXACT = 1 };
+// Frames a run of this duration and fps can produce (the buffer size for hh_simulate).
+int hh_sim_max_frames(double duration, double fps);
+// vertices: n_vertices x 3 body-frame mesh vertices for ground contact (NULL/0: the centre
+// of mass). Writes up to max_frames frames; *frame_count and *end say what happened.
+int hh_simulate(const double* params, int degree, const double* force_coeffs,
+                const double* torque_coeffs, const double* vertices, int n_vertices, int mode,
+                double* frames, int max_frames, int* frame_count, int* end);
+
+// --- presets from geometry -------------------------------------------------------------------
+// Mass properties of a triangle mesh (n_tris x 3 vertex indices). thin != 0: a shell of
+// areal density (kg/m^2); else a closed solid of volume density (kg/m^3). Writes mass, the
+// centre of mass (3) and the inertia tensor about it (9, row-major).
+int hh_mass_properties(const double* vertices, int n_vertices, const int* triangles,
+                       int n_tris, int thin, double density, double* mass, double* com,
+                       double* inertia);
+// The per-face quasi-steady model of model.md sampled at `samples` Fibonacci directions:
+// force (M x 3, m^2), torque about the origin (M x 3, m^3) and c_rot (3, m^5). The mesh must
+// already be centred on its centre of mass. closed != 0: windward faces only.
+int hh_sample_mesh_fields(const double* vertices, int n_vertices, const int* triangles,
+                          int n_tris, int closed, int samples, double* force, double* torque,
+                          double* rotational_drag);
+
+#ifdef __cplusplus
+}
+#endif
