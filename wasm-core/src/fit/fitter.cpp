@@ -1,0 +1,390 @@
+// The regularised fit (see fitter.h for the maths): building and caching the factorisations,
+// and the edit kernels.
+//
+// Building, per (M, N): Y row by row with ShBasis, Y Y^T by a symmetric rank-K update.
+// Per lambda: the Cholesky factor L L^T = Y Y^T + lambda I (refused unless it succeeds and its
+// reciprocal condition estimate exceeds kMinRcond, so lambda = 0 with M > K or clustered
+// samples gives HH_NOT_CONVERGED rather than noise), G = L^-T L^-1 symmetrised, P^T = G Y.
+// The dense reference factors Y^T Y + lambda I (K x K) on first use.
+//
+// The fast edit keeps A and C planar (x, y and z components each contiguous) so that the
+// inner loops, P[:, i] r_i summed four selected columns at a time, run over contiguous
+// memory and vectorise; everything is computed into the fitter's buffers and copied out only
+// once it is known to be finite, so a refused edit leaves the outputs untouched.
+#include "fit/fitter.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "bindings/api_errors.h"
+#include "bindings/hedgehog_api.h"
+#include "sh/samples.h"
+#include "sh/spherical_harmonics.h"
+
+namespace hedgehog {
+
+struct DenseFactor {
+  Eigen::LLT<Eigen::MatrixXd> llt;
+};
+
+FitFactors::~FitFactors() = default;
+
+namespace {
+
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+// Below this reciprocal condition number (1-norm estimate) of Y Y^T + lambda I the fit would
+// amplify rounding beyond the accuracy model.md asks for; refuse instead.
+constexpr double kMinRcond = 1e-12;
+constexpr std::size_t kMaxCachedFactors = 8;
+constexpr std::size_t kMaxCachedBases = 3;
+constexpr std::size_t kMaxCachedNeighbours = 4;
+constexpr double kFactorCacheBytes = 160e6;
+
+long g_built = 0;
+
+// Most recently used first.
+std::vector<std::shared_ptr<FitFactors>>& factor_cache() {
+  static std::vector<std::shared_ptr<FitFactors>> cache;
+  return cache;
+}
+std::vector<std::shared_ptr<const FitBasis>>& basis_cache() {
+  static std::vector<std::shared_ptr<const FitBasis>> cache;
+  return cache;
+}
+std::vector<std::pair<int, std::shared_ptr<const std::vector<int>>>>& neighbour_cache() {
+  static std::vector<std::pair<int, std::shared_ptr<const std::vector<int>>>> cache;
+  return cache;
+}
+
+template <class T>
+void touch(std::vector<T>& cache, std::size_t i) {
+  std::rotate(cache.begin(), cache.begin() + i, cache.begin() + i + 1);
+}
+
+double factor_bytes(const FitFactors& f) {
+  double n = double(f.G.size() + f.Pt.size());
+  if (f.dense) n += double(f.basis->count) * f.basis->count;
+  return 8.0 * n;
+}
+
+std::shared_ptr<const FitBasis> basis_for(int samples, int degree) {
+  auto& cache = basis_cache();
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    if (cache[i]->samples == samples && cache[i]->degree == degree) {
+      touch(cache, i);
+      return cache.front();
+    }
+  }
+  auto b = std::make_shared<FitBasis>();
+  const int M = samples, K = sh_count(degree);
+  b->samples = M;
+  b->degree = degree;
+  b->count = K;
+  b->dirs.resize(3 * std::size_t(M));
+  fibonacci_samples(M, b->dirs.data());
+  b->Y.resize(std::size_t(M) * K);
+  const ShBasis sh(degree);
+  for (int i = 0; i < M; ++i)
+    sh.eval(b->dirs[3 * i], b->dirs[3 * i + 1], b->dirs[3 * i + 2], &b->Y[std::size_t(i) * K]);
+  b->gram.assign(std::size_t(M) * M, 0.0);
+  Eigen::Map<const RowMat> Y(b->Y.data(), M, K);
+  Eigen::Map<Eigen::MatrixXd> gram(b->gram.data(), M, M);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(Y);
+  cache.insert(cache.begin(), b);
+  if (cache.size() > kMaxCachedBases) cache.pop_back();
+  return b;
+}
+
+}  // namespace
+
+long fit_factorisations_built() { return g_built; }
+
+int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFactors>* out) {
+  if (samples < 1 || samples > kMaxFitSamples)
+    return fail(HH_BAD_ARGUMENT, "samples must be in 1.." + std::to_string(kMaxFitSamples));
+  if (degree < 0 || degree > kMaxFitDegree)
+    return fail(HH_BAD_ARGUMENT, "degree must be in 0.." + std::to_string(kMaxFitDegree));
+  if (!std::isfinite(lambda) || !(lambda >= 0))
+    return fail(HH_BAD_ARGUMENT, "lambda must be finite and >= 0");
+  lambda += 0.0;  // -0 -> +0, one cache key
+  const double M = samples, K = sh_count(degree);
+  if (3 * M * M + 2 * M * K > kMaxFitDoubles)
+    return fail(HH_BAD_ARGUMENT, "the fit of " + std::to_string(samples) + " samples at degree " +
+                                     std::to_string(degree) + " needs too much memory");
+
+  auto& cache = factor_cache();
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    const FitFactors& f = *cache[i];
+    if (f.basis->samples == samples && f.basis->degree == degree && f.lambda == lambda) {
+      touch(cache, i);
+      *out = cache.front();
+      return HH_OK;
+    }
+  }
+
+  auto basis = basis_for(samples, degree);
+  const int m = basis->samples, k = basis->count;
+  Eigen::MatrixXd H = Eigen::Map<const Eigen::MatrixXd>(basis->gram.data(), m, m);
+  H.diagonal().array() += lambda;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(H);
+  if (llt.info() != Eigen::Success)
+    return fail(HH_NOT_CONVERGED, "Y Y^T + lambda I is not positive definite (lambda = 0 needs "
+                                  "no more samples than basis functions)");
+  const double rc = llt.rcond();
+  if (!(rc > kMinRcond))
+    return fail(HH_NOT_CONVERGED, "Y Y^T + lambda I is too ill-conditioned to fit (reciprocal "
+                                  "condition " + std::to_string(rc) + "); raise lambda");
+
+  auto f = std::make_shared<FitFactors>();
+  f->basis = basis;
+  f->lambda = lambda;
+  {
+    Eigen::MatrixXd G = Eigen::MatrixXd::Identity(m, m);
+    llt.solveInPlace(G);
+    f->G.resize(std::size_t(m) * m);
+    Eigen::Map<RowMat> Gs(f->G.data(), m, m);
+    Gs = 0.5 * (G + G.transpose());
+  }
+  H.resize(0, 0);
+  f->Pt.resize(std::size_t(m) * k);
+  Eigen::Map<RowMat>(f->Pt.data(), m, k).noalias() =
+      Eigen::Map<const RowMat>(f->G.data(), m, m) * Eigen::Map<const RowMat>(basis->Y.data(), m, k);
+  ++g_built;
+
+  cache.insert(cache.begin(), f);
+  double bytes = 0;
+  for (const auto& c : cache) bytes += factor_bytes(*c);
+  while (cache.size() > 1 && (cache.size() > kMaxCachedFactors || bytes > kFactorCacheBytes)) {
+    bytes -= factor_bytes(*cache.back());
+    cache.pop_back();
+  }
+  *out = f;
+  return HH_OK;
+}
+
+std::shared_ptr<const std::vector<int>> fit_neighbours(const FitBasis& basis) {
+  auto& cache = neighbour_cache();
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    if (cache[i].first == basis.samples) {
+      touch(cache, i);
+      return cache.front().second;
+    }
+  }
+  auto table = std::make_shared<const std::vector<int>>(
+      nearest_neighbours(basis.dirs.data(), basis.samples, kSmoothNeighbours));
+  cache.insert(cache.begin(), {basis.samples, table});
+  if (cache.size() > kMaxCachedNeighbours) cache.pop_back();
+  return table;
+}
+
+Fitter::Fitter(std::shared_ptr<FitFactors> factors)
+    : f_(std::move(factors)), basis_(f_->basis.get()) {
+  const int M = basis_->samples, K = basis_->count;
+  seen_.resize(M);
+  r_.resize(3 * std::size_t(M));
+  rs_.resize(3 * std::size_t(M));
+  a_.resize(3 * std::size_t(K));
+  c_.resize(3 * std::size_t(M));
+  all_.resize(M);
+  for (int i = 0; i < M; ++i) all_[i] = i;
+}
+
+int Fitter::prepare(const double* A, const double* C, const double* origin, int op,
+                    const double* params, const int* indices, const double* weights,
+                    int selected, const double* A_out, const double* C_out, Edit* e) {
+  const int M = basis_->samples, K = basis_->count;
+  if (!A || !C) return fail(HH_BAD_ARGUMENT, "the edit needs the coefficients and the arrows");
+  if (!A_out || !C_out) return fail(HH_BAD_ARGUMENT, "the edit needs output arrays");
+  if (int s = parse_edit(op, params, indices, weights, selected, origin, M, seen_, e)) return s;
+  if (!all_finite(A, 3L * K)) return fail(HH_BAD_ARGUMENT, "coefficients are not finite");
+  if (!all_finite(C, 3L * M)) return fail(HH_BAD_ARGUMENT, "arrows are not finite");
+  int per_row = 0;
+  const int* nb = nullptr;
+  if (op == HH_OP_SMOOTH) {
+    if (!neighbours_) neighbours_ = fit_neighbours(*basis_);
+    per_row = M > 1 ? int(neighbours_->size() / M) : 0;
+    nb = neighbours_->data();
+  }
+  edit_residual(*e, C, nb, per_row, r_.data());
+  return HH_OK;
+}
+
+void Fitter::apply(const int* idx, int n, const double* r) {
+  const int K = basis_->count, M = basis_->samples;
+  const double lambda = f_->lambda;
+  {
+    const double* Pt = f_->Pt.data();
+    double* __restrict ax = a_.data();
+    double* __restrict ay = ax + K;
+    double* __restrict az = ay + K;
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+      const double* __restrict p0 = Pt + std::size_t(idx[j]) * K;
+      const double* __restrict p1 = Pt + std::size_t(idx[j + 1]) * K;
+      const double* __restrict p2 = Pt + std::size_t(idx[j + 2]) * K;
+      const double* __restrict p3 = Pt + std::size_t(idx[j + 3]) * K;
+      const double* q = r + 3 * j;
+      const double x0 = q[0], y0 = q[1], z0 = q[2], x1 = q[3], y1 = q[4], z1 = q[5];
+      const double x2 = q[6], y2 = q[7], z2 = q[8], x3 = q[9], y3 = q[10], z3 = q[11];
+      for (int k = 0; k < K; ++k) {
+        const double a0 = p0[k], a1 = p1[k], a2 = p2[k], a3 = p3[k];
+        ax[k] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
+        ay[k] += (a0 * y0 + a1 * y1) + (a2 * y2 + a3 * y3);
+        az[k] += (a0 * z0 + a1 * z1) + (a2 * z2 + a3 * z3);
+      }
+    }
+    for (; j < n; ++j) {
+      const double* __restrict p0 = Pt + std::size_t(idx[j]) * K;
+      const double x0 = r[3 * j], y0 = r[3 * j + 1], z0 = r[3 * j + 2];
+      for (int k = 0; k < K; ++k) {
+        ax[k] += p0[k] * x0;
+        ay[k] += p0[k] * y0;
+        az[k] += p0[k] * z0;
+      }
+    }
+  }
+  double* __restrict cx = c_.data();
+  double* __restrict cy = cx + M;
+  double* __restrict cz = cy + M;
+  if (lambda != 0) {
+    const double* G = f_->G.data();
+    double* s = rs_.data();
+    for (int j = 0; j < 3 * n; ++j) s[j] = -lambda * r[j];
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+      const double* __restrict g0 = G + std::size_t(idx[j]) * M;
+      const double* __restrict g1 = G + std::size_t(idx[j + 1]) * M;
+      const double* __restrict g2 = G + std::size_t(idx[j + 2]) * M;
+      const double* __restrict g3 = G + std::size_t(idx[j + 3]) * M;
+      const double* q = s + 3 * j;
+      const double x0 = q[0], y0 = q[1], z0 = q[2], x1 = q[3], y1 = q[4], z1 = q[5];
+      const double x2 = q[6], y2 = q[7], z2 = q[8], x3 = q[9], y3 = q[10], z3 = q[11];
+      for (int i = 0; i < M; ++i) {
+        const double a0 = g0[i], a1 = g1[i], a2 = g2[i], a3 = g3[i];
+        cx[i] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
+        cy[i] += (a0 * y0 + a1 * y1) + (a2 * y2 + a3 * y3);
+        cz[i] += (a0 * z0 + a1 * z1) + (a2 * z2 + a3 * z3);
+      }
+    }
+    for (; j < n; ++j) {
+      const double* __restrict g0 = G + std::size_t(idx[j]) * M;
+      const double x0 = s[3 * j], y0 = s[3 * j + 1], z0 = s[3 * j + 2];
+      for (int i = 0; i < M; ++i) {
+        cx[i] += g0[i] * x0;
+        cy[i] += g0[i] * y0;
+        cz[i] += g0[i] * z0;
+      }
+    }
+  }
+  for (int j = 0; j < n; ++j) {  // C_edited = C + r on the selection
+    const int i = idx[j];
+    cx[i] += r[3 * j];
+    cy[i] += r[3 * j + 1];
+    cz[i] += r[3 * j + 2];
+  }
+}
+
+int Fitter::write_out(double* A_out, double* C_out) {
+  const int K = basis_->count, M = basis_->samples;
+  if (!all_finite(a_.data(), 3L * K) || !all_finite(c_.data(), 3L * M))
+    return fail(HH_BAD_ARGUMENT, "the edit would make the field non-finite");
+  const double *ax = a_.data(), *ay = ax + K, *az = ay + K;
+  for (int k = 0; k < K; ++k) {
+    A_out[3 * k] = ax[k];
+    A_out[3 * k + 1] = ay[k];
+    A_out[3 * k + 2] = az[k];
+  }
+  const double *cx = c_.data(), *cy = cx + M, *cz = cy + M;
+  for (int i = 0; i < M; ++i) {
+    C_out[3 * i] = cx[i];
+    C_out[3 * i + 1] = cy[i];
+    C_out[3 * i + 2] = cz[i];
+  }
+  return HH_OK;
+}
+
+int Fitter::edit(const double* A, const double* C, const double* origin, int op,
+                 const double* params, const int* indices, const double* weights, int selected,
+                 double* A_out, double* C_out) {
+  Edit e;
+  if (int s = prepare(A, C, origin, op, params, indices, weights, selected, A_out, C_out, &e))
+    return s;
+  const int K = basis_->count, M = basis_->samples;
+  double *ax = a_.data(), *ay = ax + K, *az = ay + K;
+  for (int k = 0; k < K; ++k) {
+    ax[k] = A[3 * k];
+    ay[k] = A[3 * k + 1];
+    az[k] = A[3 * k + 2];
+  }
+  double *cx = c_.data(), *cy = cx + M, *cz = cy + M;
+  for (int i = 0; i < M; ++i) {
+    cx[i] = C[3 * i];
+    cy[i] = C[3 * i + 1];
+    cz[i] = C[3 * i + 2];
+  }
+  apply(e.indices, e.count, r_.data());
+  return write_out(A_out, C_out);
+}
+
+int Fitter::edit_dense(const double* A, const double* C, const double* origin, int op,
+                       const double* params, const int* indices, const double* weights,
+                       int selected, double* A_out, double* C_out) {
+  const double lambda = f_->lambda;
+  if (!(lambda > 0)) return fail(HH_BAD_ARGUMENT, "the dense form needs lambda > 0");
+  Edit e;
+  if (int s = prepare(A, C, origin, op, params, indices, weights, selected, A_out, C_out, &e))
+    return s;
+  const int K = basis_->count, M = basis_->samples;
+  Eigen::Map<const RowMat> Y(basis_->Y.data(), M, K);
+  if (!f_->dense) {
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(K, K);
+    H.selfadjointView<Eigen::Lower>().rankUpdate(Y.transpose());
+    H.diagonal().array() += lambda;
+    auto d = std::make_shared<DenseFactor>();
+    d->llt.compute(H);
+    if (d->llt.info() != Eigen::Success)
+      return fail(HH_NOT_CONVERGED, "Y^T Y + lambda I is not positive definite");
+    f_->dense = d;
+  }
+  dense_c_.assign(C, C + 3 * std::size_t(M));
+  for (int j = 0; j < e.count; ++j)
+    for (int c = 0; c < 3; ++c) dense_c_[3 * std::size_t(e.indices[j]) + c] += r_[3 * j + c];
+  Rows3 rhs = Y.transpose() * Eigen::Map<const Rows3>(dense_c_.data(), M, 3);
+  rhs += lambda * Eigen::Map<const Rows3>(A, K, 3);
+  const Rows3 A_new = f_->dense->llt.solve(rhs);
+  const Rows3 C_new = Y * A_new;
+  if (!A_new.allFinite() || !C_new.allFinite())
+    return fail(HH_BAD_ARGUMENT, "the edit would make the field non-finite");
+  std::memcpy(A_out, A_new.data(), sizeof(double) * 3 * std::size_t(K));
+  std::memcpy(C_out, C_new.data(), sizeof(double) * 3 * std::size_t(M));
+  return HH_OK;
+}
+
+int Fitter::fit_arrows(const double* target, double* A_out, double* C_out) {
+  const int M = basis_->samples;
+  if (!target) return fail(HH_BAD_ARGUMENT, "the fit needs target arrows");
+  if (!A_out || !C_out) return fail(HH_BAD_ARGUMENT, "the fit needs output arrays");
+  if (!all_finite(target, 3L * M)) return fail(HH_BAD_ARGUMENT, "target arrows are not finite");
+  std::fill(a_.begin(), a_.end(), 0.0);
+  std::fill(c_.begin(), c_.end(), 0.0);
+  apply(all_.data(), M, target);
+  return write_out(A_out, C_out);
+}
+
+int Fitter::arrows(const double* A, double* C_out) const {
+  const int K = basis_->count, M = basis_->samples;
+  if (!A || !C_out) return fail(HH_BAD_ARGUMENT, "arrows need coefficients and an output");
+  if (!all_finite(A, 3L * K)) return fail(HH_BAD_ARGUMENT, "coefficients are not finite");
+  const Rows3 C = Eigen::Map<const RowMat>(basis_->Y.data(), M, K) *
+                  Eigen::Map<const Rows3>(A, K, 3);
+  std::memcpy(C_out, C.data(), sizeof(double) * 3 * std::size_t(M));
+  return HH_OK;
+}
+
+}  // namespace hedgehog

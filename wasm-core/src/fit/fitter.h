@@ -1,0 +1,111 @@
+// The regularised fit of HedgehogAD eq. 2-3 (model.md, "The fit").
+//
+// Y is M x K, Y[i,k] = Y_k(d_i) at the M Fibonacci samples. An edit turns C = Y A into
+// C_edited and the new coefficients minimise ||Y A' - C_edited||^2 + lambda ||A' - A||_F^2:
+//   dense (paper):  A' = (Y^T Y + lambda I)^-1 (Y^T C_edited + lambda A)          K x K solve
+//   Woodbury:       A' = A + Y^T (Y Y^T + lambda I)^-1 (C_edited - Y A)          M x M
+// (the two agree since Y^T (Y Y^T + lambda I) = (Y^T Y + lambda I) Y^T). With
+// G = (Y Y^T + lambda I)^-1 and P = Y^T G built once per (M, N, lambda), and r = C_edited - C
+// zero outside the selection S (C = Y A):
+//   A'   = A + P[:, S] r_S
+//   Y A' = Y A + Y Y^T G r = C + (G^-1 - lambda I) G r = C_edited - lambda G[:, S] r_S
+// so an edit costs O((K + M) |S|). The Woodbury form stays defined at lambda = 0 (the
+// smallest change of A meeting C_edited exactly) as long as Y Y^T is non-singular (M <= K and
+// well-spread samples); the dense form needs lambda > 0.
+// Fitting a whole field from A = 0 is the edit with S = all samples and C_edited = target:
+//   A = P target,  Y A = target - lambda G target.
+//
+// Storage: G (symmetric) and P^T are kept row-major M x M and M x K, so that the columns
+// G[:, i] and P[:, i] the edit needs are contiguous rows. Factorisations live in a small
+// module-level LRU cache keyed by (M, N, lambda); fitters share them.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "fit/edits.h"
+
+namespace hedgehog {
+
+constexpr int kMaxFitSamples = 100000;
+constexpr int kMaxFitDegree = 60;
+// Memory bound on one factorisation: 3 M^2 + 2 M K doubles (Y Y^T, G, the factor's working
+// copy, Y and P^T). 3.2e7 doubles = 256 MB; M = 500, N = 30 needs 1.7e6.
+constexpr double kMaxFitDoubles = 3.2e7;
+
+// Y, the samples and Y Y^T for one (M, N); shared by every lambda.
+struct FitBasis {
+  int samples = 0, degree = 0, count = 0;  // M, N, K
+  std::vector<double> dirs;                // M x 3
+  std::vector<double> Y;                   // M x K row-major
+  std::vector<double> gram;                // M x M, Y Y^T (lower triangle filled)
+};
+
+struct DenseFactor;  // the Cholesky factor of Y^T Y + lambda I (K x K), Eigen inside
+
+// G and P^T for one (M, N, lambda), and, built on first use, the dense factor.
+struct FitFactors {
+  std::shared_ptr<const FitBasis> basis;
+  double lambda = 1;
+  std::vector<double> G;   // M x M, symmetric: row i = G[:, i]
+  std::vector<double> Pt;  // M x K row-major: row i = P[:, i]
+  std::shared_ptr<DenseFactor> dense;
+  ~FitFactors();
+};
+
+// Validates (M, N, lambda) and returns the cached factorisation or builds it:
+// HH_BAD_ARGUMENT for numbers out of range, HH_NOT_CONVERGED when Y Y^T + lambda I is not
+// (numerically) positive definite.
+int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFactors>* out);
+// How many (M, N, lambda) factorisations were built so far (the cache's misses), for tests.
+long fit_factorisations_built();
+// The 6-nearest-neighbour table for M samples (min(6, M-1) per row), cached per M.
+std::shared_ptr<const std::vector<int>> fit_neighbours(const FitBasis& basis);
+
+// One fitter: a shared factorisation plus its own scratch buffers, so that the fast edit
+// allocates nothing after the first call. All arrays row-major: A K x 3, C M x 3.
+class Fitter {
+ public:
+  explicit Fitter(std::shared_ptr<FitFactors> factors);
+  int samples() const { return basis_->samples; }
+  int degree() const { return basis_->degree; }
+  int count() const { return basis_->count; }
+  double lambda() const { return f_->lambda; }
+
+  // The Woodbury edit (O(K |S|)). C must be Y A (as returned by the previous edit, a fit or
+  // arrows()): the residual outside S is taken to be zero. On failure writes nothing.
+  // Outputs may alias inputs.
+  int edit(const double* A, const double* C, const double* origin, int op,
+           const double* params, const int* indices, const double* weights, int selected,
+           double* A_out, double* C_out);
+  // The paper's dense form (lambda > 0), the reference: A' by the K x K Cholesky solve and
+  // the arrows as Y A'.
+  int edit_dense(const double* A, const double* C, const double* origin, int op,
+                 const double* params, const int* indices, const double* weights,
+                 int selected, double* A_out, double* C_out);
+  // A = P target, Y A = target - lambda G target.
+  int fit_arrows(const double* target, double* A_out, double* C_out);
+  // C = Y A.
+  int arrows(const double* A, double* C_out) const;
+
+ private:
+  int prepare(const double* A, const double* C, const double* origin, int op,
+              const double* params, const int* indices, const double* weights, int selected,
+              const double* A_out, const double* C_out, Edit* e);
+  // ax/cx planar buffers hold A and C on entry; adds P[:, S] r and r - lambda G[:, S] r.
+  void apply(const int* indices, int selected, const double* r);
+  int write_out(double* A_out, double* C_out);
+
+  std::shared_ptr<FitFactors> f_;
+  const FitBasis* basis_;
+  std::shared_ptr<const std::vector<int>> neighbours_;
+  SelectionStamp seen_;
+  std::vector<double> r_;        // |S| x 3 residual (M x 3 capacity)
+  std::vector<double> rs_;       // |S| x 3, -lambda r
+  std::vector<double> a_;        // 3 x K planar A
+  std::vector<double> c_;        // 3 x M planar C
+  std::vector<double> dense_c_;  // M x 3 C_edited for the dense form
+  std::vector<int> all_;         // 0..M-1
+};
+
+}  // namespace hedgehog

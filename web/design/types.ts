@@ -1,0 +1,120 @@
+// The design file of formats.md (format version 1) as TypeScript types: the data a falling
+// motion is reproduced from, and the edit history that drives undo, autosave, links and the CLI.
+
+/** A 3-vector, in the frame its key says (body or world). */
+export type Vec3 = [number, number, number];
+
+/** A unit quaternion `[x, y, z, w]` (glTF/three.js order), body → world. */
+export type Quat = [number, number, number, number];
+
+/** A 3×3 matrix, row-major. */
+export type Mat3 = [Vec3, Vec3, Vec3];
+
+/** The two coefficient fields of a design. */
+export type FieldName = 'force' | 'torque';
+
+/** The edit operations of model.md. */
+export type EditOp = 'scale' | 'rotate' | 'set' | 'smooth' | 'reset';
+
+/**
+ * Keys this version of Hedgehog does not know. They are kept on load and written back, so
+ * every object of a design may carry them (forward compatibility).
+ */
+export interface UnknownKeys {
+  [key: string]: unknown;
+}
+
+/**
+ * One edit (one entry of a design's history, model.md "Edits"). Only the parameters of its
+ * `op` are meaningful: scale → factor; rotate → axis (unit), angle (rad); set → vector;
+ * smooth → strength; reset → none.
+ */
+export interface HistoryEntry extends UnknownKeys {
+  field: FieldName;
+  op: EditOp;
+  /** Selected sample indices, distinct, in 0 … samples−1. */
+  indices: number[];
+  /** Brush falloff per index, each in (0, 1]; 1 everywhere where absent. */
+  weights?: number[];
+  /** The λ the edit was fitted with; the design's λ where absent. */
+  lambda?: number;
+  factor?: number;
+  axis?: Vec3;
+  angle?: number;
+  vector?: Vec3;
+  strength?: number;
+}
+
+export interface Body extends UnknownKeys {
+  /** kg, > 0. */
+  mass: number;
+  /** Body-frame inertia about the centre of mass, kg·m²: 3 rows of 3 (a Mat3), symmetric
+   *  positive definite. */
+  inertia: number[][];
+  /** `"preset:NAME"`, a URL or file name, or null (contact uses the centre of mass). */
+  mesh: string | null;
+}
+
+export interface Air extends UnknownKeys {
+  /** ρ, kg/m³, ≥ 0. */
+  density: number;
+  /** World frame, m/s. */
+  wind: Vec3;
+  /** c_rot per body axis, m⁵, ≥ 0 (0 turns it off). */
+  rotationalDrag: Vec3;
+}
+
+export interface InitialState extends UnknownKeys {
+  /** World frame, m. */
+  position: Vec3;
+  orientation: Quat;
+  /** World frame, m/s. */
+  velocity: Vec3;
+  /** Body frame, rad/s. */
+  angularVelocity: Vec3;
+}
+
+export interface SimSettings extends UnknownKeys {
+  /** s, in (0, 3600]. */
+  duration: number;
+  /** Largest integration step, s, in (0, 1/fps]. */
+  dt: number;
+  /** Output frames per second, in (0, 1000]. */
+  fps: number;
+  /** Height of the ground plane y = ground, m. */
+  ground: number;
+}
+
+export interface CoefficientField extends UnknownKeys {
+  /** K = (degree+1)² rows of [x, y, z], row k = l² + l + m. */
+  coefficients: number[][];
+}
+
+export interface Origin extends UnknownKeys {
+  /** The force coefficients the history starts from (K rows). */
+  force: number[][];
+  /** The torque coefficients the history starts from (K rows). */
+  torque: number[][];
+}
+
+export interface Design extends UnknownKeys {
+  format: 'hedgehog-design';
+  version: 1;
+  name: string;
+  /** Spherical-harmonic degree N, integer. */
+  degree: number;
+  /** Number M of hedgehog samples, integer. */
+  samples: number;
+  /** The fit's λ, ≥ 0. */
+  lambda: number;
+  body: Body;
+  air: Air;
+  /** World frame, m/s². */
+  gravity: Vec3;
+  initial: InitialState;
+  sim: SimSettings;
+  force: CoefficientField;
+  torque: CoefficientField;
+  origin: Origin;
+  history: HistoryEntry[];
+}
