@@ -71,6 +71,13 @@ int hh_edit_dense(int fitter, const double* A, const double* C, const double* or
                        C_out);
 }
 
+int hh_fitter_drop_dense_factor(int fitter) {
+  Fitter* f = lookup(fitter);
+  if (!f) return bad_handle(fitter);
+  f->drop_dense_factor();
+  return HH_OK;
+}
+
 int hh_fit_arrows(int fitter, const double* target_arrows, double* A_out, double* C_out) {
   Fitter* f = lookup(fitter);
   if (!f) return bad_handle(fitter);

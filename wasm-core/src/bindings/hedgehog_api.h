@@ -54,6 +54,9 @@ int hh_edit(int fitter, const double* A, const double* C, const double* origin_a
 int hh_edit_dense(int fitter, const double* A, const double* C, const double* origin_arrows,
                   int op, const double* params, const int* indices, const double* weights,
                   int selected, double* A_out, double* C_out);
+// Drops the cached K x K factor of the dense form, so that the next hh_edit_dense factors
+// Y^T Y + lambda I again: the benchmark times the paper's per-edit solve this way.
+int hh_fitter_drop_dense_factor(int fitter);
 // Fit a whole field from target arrows (M x 3) starting from A = 0 (all samples selected):
 // how presets get their coefficients. Writes A (K x 3) and Y A (M x 3).
 int hh_fit_arrows(int fitter, const double* target_arrows, double* A_out, double* C_out);

@@ -83,6 +83,8 @@ class Fitter {
   int edit_dense(const double* A, const double* C, const double* origin, int op,
                  const double* params, const int* indices, const double* weights,
                  int selected, double* A_out, double* C_out);
+  // Forgets the dense factor (shared by every fitter of this (M, N, lambda)).
+  void drop_dense_factor() { f_->dense.reset(); }
   // A = P target, Y A = target - lambda G target.
   int fit_arrows(const double* target, double* A_out, double* C_out);
   // C = Y A.

@@ -9,11 +9,12 @@
 namespace hedgehog {
 
 void fibonacci_samples(int count, double* out) {
-  const double golden_angle = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  // phi_i = (i pi)(3 - sqrt 5), evaluated in this order to match the reference vectors bit for bit.
+  const double pi = 3.14159265358979323846, factor = 3.0 - std::sqrt(5.0);
   for (int i = 0; i < count; ++i) {
     const double z = 1.0 - (2.0 * i + 1.0) / count;
     const double r = std::sqrt(1.0 - z * z);
-    const double phi = i * golden_angle;
+    const double phi = (i * pi) * factor;
     out[3 * i] = r * std::cos(phi);
     out[3 * i + 1] = r * std::sin(phi);
     out[3 * i + 2] = z;

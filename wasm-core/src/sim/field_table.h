@@ -1,0 +1,66 @@
+// The fast stand-in for ExactFields: both coefficient fields tabulated on a latitude-longitude
+// grid of directions, filled lazily (only the nodes a trajectory needs are computed, each
+// once, from the SH definition) and interpolated bicubically (tensor-product cubic Lagrange).
+//
+// Grid: theta_i = i h, phi_j = j h with h = pi / rows, i.e. rows cells in theta in [0, pi] and
+// 2 rows cells in phi in [0, 2 pi). A node is the field at
+//   (sin theta_i cos phi_j, sin theta_i sin phi_j, cos theta_i),
+// which is a valid direction for every i and j, so the stencil simply runs past the poles
+// (theta < 0 or > pi is the point across the pole) and past phi = 2 pi: the interpolated
+// function f(theta, phi) is smooth on the whole plane and no seam needs stitching.
+// A row shares its basis values: with Y_l,m(theta, phi) = Y_l,m(theta, 0) cos(m phi) and
+// Y_l,-m(theta, phi) = Y_l,m(theta, 0) sin(m phi) (m > 0), each row keeps
+//   G_0 = sum_l Y_l,0 A[l,0],  Gc_m = sum_l Y_l,m A[l,m],  Gs_m = sum_l Y_l,m A[l,-m]
+// (basis at phi = 0, all six components), and a node costs 6 (2N + 1) multiply-adds:
+//   f(theta_i, phi_j) = G_0 + sum_{m=1..N} cos(m phi_j) Gc_m + sin(m phi_j) Gs_m.
+// Interpolation: for the query's (theta, phi) = ((i0 + t) h, (j0 + s) h), the 4 x 4 nodes
+// i0 - 1 ... i0 + 2, j0 - 1 ... j0 + 2 are weighted by the cubic Lagrange polynomials of
+// those offsets at t and at s. A cell's 16 nodes are computed when a query first falls in
+// it. The error is of order (l h)^4 for a harmonic of degree l; see default_table_rows.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/coefficient_fields.h"
+
+namespace hedgehog {
+
+// Rows (cells in theta over [0, pi]) giving the fast path's accuracy at a degree.
+int default_table_rows(int degree);
+
+class FieldTable : public CoefficientFields {
+ public:
+  static constexpr int kStencil = 4;  // nodes per axis: cubic Lagrange interpolation
+
+  FieldTable(int degree, const double* force, const double* torque, int rows);
+  void eval(const Vec3& d, double out[6]) override;
+
+  // True when the table was built from exactly these fields (so it can be reused).
+  bool holds(int degree, const double* force, const double* torque) const;
+  long nodes_computed() const { return nodes_computed_; }
+
+ private:
+  static constexpr int kBelow = kStencil / 2 - 1;  // stencil nodes before the cell
+
+  struct Row {
+    std::vector<double> harmonics;  // (2N + 1) x 6: G_0, then Gc_m, Gs_m for m = 1..N
+    std::vector<double> nodes;      // (columns + kStencil - 1) x 6, column j at j + kBelow
+    std::vector<std::uint8_t> node_ready;
+  };
+
+  Row& row(int i);  // i in [-kBelow, rows + kStencil/2), the row at theta = i h
+  void fill_cell(int i0, int j0);
+  void compute_node(Row& r, int j);
+
+  int degree_, rows_, columns_;
+  double step_, inv_step_;
+  ShBasis basis_;
+  std::vector<double> coeffs_;  // K x 6, as interleave_fields
+  std::vector<double> y_;
+  std::vector<Row> table_;      // index i + kBelow
+  std::vector<std::uint8_t> cell_ready_;  // rows x columns: the cell's stencil is computed
+  long nodes_computed_ = 0;
+};
+
+}  // namespace hedgehog

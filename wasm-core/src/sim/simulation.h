@@ -1,0 +1,52 @@
+// One run of the falling body (model.md, "Rigid-body motion"), frame by frame.
+//   Steps: h = (1/fps) / n, n = ceil((1/fps) / dt - 1e-9), so that every frame time
+//   t_k = k / fps, k = 0 ... floor(duration fps + 1e-6), falls exactly on a step.
+//   Each frame holds the state and the loads at t_k (formats.md, CSV order).
+//   Ends: `duration` at the last frame time; `ground` when the lowest point (the lowest
+//   body-frame vertex taken to world, x + R(q) p, or the centre of mass without vertices)
+//   reaches y = ground; `diverged` when a step gives a non-finite value or a speed above
+//   1e3 m/s, or a frame's loads are not finite (the frames before it are kept).
+//   Ground contact within a step [t, t + h] from y: the contact time is the root tau of
+//     g(tau) = lowest(RK4 step of size tau from y) - ground,   g(0) > 0 >= g(h),
+//   found by the Illinois variant of regula falsi (bracketed, superlinear) to
+//   |g| <= 1e-10 m; the last frame is that partial step's state at t + tau, so its lowest
+//   point is at the ground to 1e-10 m and it follows the same RK4 polynomial as the step.
+//   A body whose lowest point starts at or below the ground gives one frame, `ground`.
+//   A contact that begins and ends within one step (a vertex dipping below and back) is
+//   not seen.
+#pragma once
+
+#include "sim/dynamics.h"
+
+namespace hedgehog {
+
+enum class RunEnd { kDuration = 0, kGround = 1, kDiverged = 2 };
+
+constexpr int kFrameValues = 23;
+constexpr double kMaxSpeed = 1e3;      // m/s: faster is `diverged`
+constexpr double kContactTol = 1e-10;  // m: the contact frame's lowest point vs the ground
+
+struct RunSettings {
+  double duration = 10;  // s
+  double dt = 0.001;     // s, the largest step
+  double fps = 60;
+  double ground = 0;                // height of the ground plane y = ground
+  const double* vertices = nullptr;  // body-frame points for ground contact, n x 3
+  int vertex_count = 0;
+};
+
+struct RunResult {
+  int frames = 0;
+  RunEnd end = RunEnd::kDuration;
+};
+
+// n, the steps between two frames.
+long steps_per_frame(double fps, double dt);
+// The last frame index: frames t_k = k / fps for k = 0 ... frame_intervals.
+long frame_intervals(double duration, double fps);
+
+// Writes at most frame_intervals + 1 frames of kFrameValues doubles to frames.
+RunResult simulate(const BodyParams& body, const State& initial, const RunSettings& run,
+                   CoefficientFields& fields, double* frames);
+
+}  // namespace hedgehog

@@ -1,0 +1,156 @@
+// The non-browser figures of targets.md, each the median of at least 20 runs after a warm-up,
+// each beside its baseline measured in the same process: one JSON object on stdout.
+import { readFileSync } from 'node:fs';
+import { cpus } from 'node:os';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+
+import type { EditRequest, HedgehogCore } from '../core/core.js';
+import { packageRoot } from '../core/load-node.js';
+import { designFields } from '../engine/editing.js';
+import { buildPreset, contactVertices } from '../engine/preset-library.js';
+import { ensembleStarts } from '../engine/ensemble.js';
+import { simulateRaw, simulationParams } from '../engine/simulation.js';
+import { parseArgs } from './args.js';
+import { publicAssets, writeOutput } from './io.js';
+
+function median(values: number[]): number {
+  const s = [...values].sort((a, b) => a - b);
+  const mid = s.length >> 1;
+  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
+}
+
+/** Median wall time of `runs` calls in ms, after `warmup` untimed calls. */
+function time(work: () => void, runs = 20, warmup = 2): number {
+  for (let i = 0; i < warmup; i++) work();
+  const samples: number[] = [];
+  for (let i = 0; i < runs; i++) {
+    const start = performance.now();
+    work();
+    samples.push(performance.now() - start);
+  }
+  return median(samples);
+}
+
+/** Like time(), with fresh input made (untimed) before every run. */
+function timeEach<T>(make: () => T, work: (input: T) => void, runs = 20, warmup = 2): number {
+  for (let i = 0; i < warmup; i++) work(make());
+  const samples: number[] = [];
+  for (let i = 0; i < runs; i++) {
+    const input = make();
+    const start = performance.now();
+    work(input);
+    samples.push(performance.now() - start);
+  }
+  return median(samples);
+}
+
+/**
+ * ns for all K basis functions at one direction: `count` directions, one core call each on
+ * buffers allocated once, so the figure is the kernel's and not the copying's.
+ */
+function shEvalNs(core: HedgehogCore, degree: number, count: number, definition: boolean): number {
+  const wasm = core.wasm;
+  const dirs = core.samples(count);
+  const dirPtr = wasm._malloc(dirs.length * 8);
+  const outPtr = wasm._malloc(core.shCount(degree) * 8);
+  try {
+    wasm.HEAPF64.set(dirs, dirPtr >> 3);
+    const evaluate = definition ? wasm._hh_sh_eval_definition : wasm._hh_sh_eval;
+    const ms = time(() => {
+      for (let i = 0; i < count; i++) evaluate.call(wasm, degree, dirPtr + 24 * i, 1, outPtr);
+    }, 20, 3);
+    return (ms * 1e6) / count;
+  } finally {
+    wasm._free(dirPtr);
+    wasm._free(outPtr);
+  }
+}
+
+const round = (x: number, digits = 4) => Number(x.toPrecision(digits));
+
+export async function benchFigures(core: HedgehogCore): Promise<Record<string, unknown>> {
+  const leaf = await buildPreset(core, publicAssets, 'leaf');
+  const fields = designFields(core, leaf);
+  const fitter = core.fitter(leaf.samples, leaf.degree, 1);
+  // One edit of 40 arrows: the 40 samples nearest the wind of a straight fall.
+  const indices = Array.from({ length: 40 }, (_, i) => 100 + i);
+  const request: EditRequest = {
+    op: 'scale',
+    params: [1.5],
+    indices,
+    weights: indices.map((_, i) => 1 - i / 80),
+    coefficients: fields.force.coefficients,
+    arrows: fields.force.arrows,
+  };
+  const fitMs = time(() => fitter.edit(request), 200, 20);
+  // The paper's form as the paper uses it: (Y^T Y + λI) factored and solved for every edit;
+  // and the same dense form with its factor kept between edits.
+  const fitDirectMs = time(() => {
+    fitter.dropDenseFactor();
+    fitter.editDense(request);
+  }, 20, 1);
+  const fitDirectCachedMs = time(() => fitter.editDense(request), 20, 2);
+
+  const shNs = shEvalNs(core, leaf.degree, 1000, false);
+  const shNaiveNs = shEvalNs(core, leaf.degree, 50, true);
+
+  const vertices = await contactVertices(core, publicAssets, leaf);
+  // Every run on fields never simulated before, as after an edit (the fast path's table of
+  // directions starts empty); then the same fields again (an ensemble or a replay).
+  let run = 0;
+  const freshLeaf = () => {
+    const design = structuredClone(leaf);
+    design.force.coefficients[0][0] += 1e-12 * ++run;
+    return design;
+  };
+  const simulateMs = timeEach(freshLeaf, (d) => simulateRaw(core, d, { contactVertices: vertices }));
+  const simulateWarmMs = time(() => simulateRaw(core, leaf, { contactVertices: vertices }), 20, 2);
+  const simulateExactMs = time(
+    () => simulateRaw(core, leaf, { contactVertices: vertices, exact: true }),
+    20,
+    1,
+  );
+  const starts = ensembleStarts(simulationParams(leaf), 32, 1);
+  const ensembleMs = timeEach(freshLeaf, (design) => {
+    for (const params of starts) simulateRaw(core, design, { contactVertices: vertices, params });
+  });
+
+  const wasmPath = join(packageRoot(), 'build', 'wasm', 'hedgehog-core.wasm');
+  const wasm = readFileSync(wasmPath);
+  let flags: string;
+  try {
+    flags = readFileSync(join(packageRoot(), 'build', 'wasm', 'build-flags.txt'), 'utf8').trim();
+  } catch {
+    flags = 'unknown';
+  }
+  return {
+    fit_ms: round(fitMs),
+    fit_direct_ms: round(fitDirectMs),
+    fit_direct_cached_ms: round(fitDirectCachedMs),
+    sh_eval_ns: round(shNs),
+    sh_eval_naive_ns: round(shNaiveNs),
+    simulate_ms: round(simulateMs),
+    simulate_warm_ms: round(simulateWarmMs),
+    simulate_exact_ms: round(simulateExactMs),
+    ensemble_ms: round(ensembleMs),
+    ensemble_baseline_ms: round(32 * simulateMs),
+    wasm_kb_gz: round(gzipSync(wasm, { level: 9 }).length / 1024),
+    runs: 'medians of >= 20 runs after warm-up, in one Node process',
+    machine: { cores: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version },
+    build_flags: flags,
+  };
+}
+
+export async function benchCommand(core: HedgehogCore, argv: string[]): Promise<void> {
+  const args = parseArgs(argv, [], ['--json']);
+  const figures = await benchFigures(core);
+  if (args.options.has('--json')) {
+    writeOutput(undefined, JSON.stringify(figures, null, 2) + '\n');
+    return;
+  }
+  const lines = Object.entries(figures).map(
+    ([k, v]) => `${k.padEnd(22)} ${typeof v === 'object' ? JSON.stringify(v) : v}`,
+  );
+  writeOutput(undefined, lines.join('\n') + '\n');
+}

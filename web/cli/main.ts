@@ -1,0 +1,57 @@
+// hedgehog: the command line over the WebAssembly core (formats.md, "Command line").
+// Exit status 0 on success, 2 on bad input (message on stderr, nothing written), 1 otherwise.
+import { CoreError } from '../core/core.js';
+import { loadCore } from '../core/load-node.js';
+import { InputError } from '../design/errors.js';
+import { MeshError } from '../engine/obj-mesh.js';
+import { UsageError } from './args.js';
+import { benchCommand } from './bench.js';
+import { editCommand, evalCommand, presetCommand, simulateCommand } from './commands.js';
+
+const USAGE = `usage: hedgehog <command> [options]
+  preset NAME [-o design.json]          a preset's design (--list lists them)
+  eval design.json --dirs dirs.json     c_F and c_T at the directions
+  edit design.json --op edit.json [-o out.json]
+                                        apply one edit, history appended
+  simulate design.json [-o out.json|out.csv] [--exact]
+                                        the falling motion
+  bench [--json]                        benchmark figures (targets.md)
+`;
+
+const COMMANDS = {
+  preset: presetCommand,
+  eval: evalCommand,
+  edit: editCommand,
+  simulate: simulateCommand,
+  bench: benchCommand,
+} as const;
+
+function isBadInput(error: unknown): boolean {
+  return (
+    error instanceof InputError ||
+    error instanceof UsageError ||
+    error instanceof CoreError ||
+    error instanceof MeshError
+  );
+}
+
+export async function main(argv: string[]): Promise<number> {
+  const [name, ...rest] = argv;
+  if (!name || name === '--help' || name === '-h' || name === 'help') {
+    process.stdout.write(USAGE);
+    return name ? 0 : 2;
+  }
+  const command = COMMANDS[name as keyof typeof COMMANDS];
+  if (!command) {
+    process.stderr.write(`hedgehog: unknown command "${name}"\n${USAGE}`);
+    return 2;
+  }
+  try {
+    await command(await loadCore(), rest);
+    return 0;
+  } catch (error) {
+    const message = error instanceof Error ? error.message : String(error);
+    process.stderr.write(`hedgehog ${name}: ${message}\n`);
+    return isBadInput(error) ? 2 : 1;
+  }
+}

@@ -1,0 +1,48 @@
+// The "many worlds" view (Twigg & James 2007, cited by the paper): the same design dropped
+// from slightly perturbed starts. Perturbations are deterministic for a given seed.
+import { SIM_PARAMS } from '../core/core.js';
+
+/** A small deterministic generator (mulberry32) so an ensemble is the same on every run. */
+function random(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/**
+ * `count` copies of the packed simulation parameters, the first unchanged, the others with
+ * the orientation tilted by up to `tiltDegrees` about a random horizontal axis and the
+ * position moved by up to 5 cm.
+ */
+export function ensembleStarts(
+  params: Float64Array,
+  count: number,
+  seed: number,
+  tiltDegrees = 10,
+) {
+  if (params.length !== SIM_PARAMS) throw new Error('ensembleStarts: bad parameter block');
+  const next = random(seed);
+  const starts: Float64Array[] = [params.slice()];
+  for (let i = 1; i < count; i++) {
+    const p = params.slice();
+    const angle = ((next() * 2 - 1) * (tiltDegrees * Math.PI)) / 180;
+    const heading = next() * 2 * Math.PI;
+    // Tilt quaternion about the horizontal axis (cos h, 0, sin h), applied in world: t * q.
+    const s = Math.sin(angle / 2);
+    const t = [Math.cos(heading) * s, 0, Math.sin(heading) * s, Math.cos(angle / 2)];
+    const q = [p[23], p[24], p[25], p[26]];
+    p[23] = t[3] * q[0] + t[0] * q[3] + t[1] * q[2] - t[2] * q[1];
+    p[24] = t[3] * q[1] - t[0] * q[2] + t[1] * q[3] + t[2] * q[0];
+    p[25] = t[3] * q[2] + t[0] * q[1] - t[1] * q[0] + t[2] * q[3];
+    p[26] = t[3] * q[3] - t[0] * q[0] - t[1] * q[1] - t[2] * q[2];
+    p[20] += (next() * 2 - 1) * 0.05;
+    p[22] += (next() * 2 - 1) * 0.05;
+    starts.push(p);
+  }
+  return starts;
+}

@@ -1,0 +1,112 @@
+// A preset file (public/presets/NAME.json) and its mesh turned into a design: mass and
+// inertia from the geometry (plus any point masses), the mesh centred on the centre of mass,
+// both fields sampled by the per-face model and fitted from A = 0 (model.md, "Presets").
+import type { HedgehogCore, TriangleMesh } from '../core/core.js';
+import { DEFAULTS } from '../design/defaults.js';
+import type { Design, Vec3 } from '../design/types.js';
+import { parseDesign } from '../design/validate.js';
+import { rows } from './fields.js';
+
+export interface PresetSpec {
+  name: string;
+  title: string;
+  mesh: string;
+  material: { kind: 'thin'; arealDensity: number } | { kind: 'solid'; density: number };
+  pointMasses?: { mass: number; position: Vec3 }[];
+  rotationalDragScale?: number;
+  smoothing?: { strength: number; passes: number } | null;
+  initial?: Partial<Design['initial']>;
+  sim?: Partial<Design['sim']>;
+  notes?: string;
+}
+
+export interface PresetBody {
+  /** The mesh in the body frame: centred on the centre of mass. */
+  mesh: TriangleMesh;
+  mass: number;
+  inertia: number[][];
+}
+
+/** Mass properties of the mesh with its point masses, and the mesh moved to the body frame. */
+export function presetBody(core: HedgehogCore, spec: PresetSpec, mesh: TriangleMesh): PresetBody {
+  const thin = spec.material.kind === 'thin';
+  const density = thin
+    ? (spec.material as { arealDensity: number }).arealDensity
+    : (spec.material as { density: number }).density;
+  const shell = core.massProperties(mesh, thin ? 'thin' : 'solid', density);
+  const parts = [
+    { mass: shell.mass, position: shell.centreOfMass, inertia: shell.inertia },
+    ...(spec.pointMasses ?? []).map((p) => ({ mass: p.mass, position: p.position, inertia: null })),
+  ];
+  const mass = parts.reduce((s, p) => s + p.mass, 0);
+  const com = [0, 1, 2].map((i) => parts.reduce((s, p) => s + p.mass * p.position[i], 0) / mass);
+  const inertia = [0, 1, 2].map(() => [0, 0, 0]);
+  for (const p of parts) {
+    // Parallel axis: I += I_own + m (|a|^2 1 - a a^T), a from the common centre of mass.
+    const a = [0, 1, 2].map((i) => p.position[i] - com[i]);
+    const a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+    for (let r = 0; r < 3; r++) {
+      for (let c = 0; c < 3; c++) {
+        const own = p.inertia ? p.inertia[r][c] : 0;
+        inertia[r][c] += own + p.mass * ((r === c ? a2 : 0) - a[r] * a[c]);
+      }
+    }
+  }
+  const vertices = mesh.vertices.slice();
+  for (let i = 0; i < vertices.length; i++) vertices[i] -= com[i % 3];
+  return { mesh: { vertices, triangles: mesh.triangles }, mass, inertia };
+}
+
+/** The design a preset starts from: history empty, origin = the fitted preset fields. */
+export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: TriangleMesh): Design {
+  const body = presetBody(core, spec, mesh);
+  const samples = DEFAULTS.samples;
+  const degree = DEFAULTS.degree;
+  const lambda = DEFAULTS.lambda;
+  const sampled = core.sampleMeshFields(body.mesh, spec.material.kind === 'solid', samples);
+  const fitter = core.fitter(samples, degree, lambda);
+  const fit = (target: Float64Array) => {
+    let state = fitter.fitArrows(target);
+    const smoothing = spec.smoothing;
+    if (smoothing && smoothing.strength > 0) {
+      const all = Array.from({ length: samples }, (_, i) => i);
+      for (let pass = 0; pass < smoothing.passes; pass++) {
+        state = fitter.edit({
+          op: 'smooth',
+          params: [smoothing.strength],
+          indices: all,
+          coefficients: state.coefficients,
+          arrows: state.arrows,
+        });
+      }
+    }
+    return rows(state.coefficients);
+  };
+  const force = fit(sampled.force);
+  const torque = fit(sampled.torque);
+  const scale = spec.rotationalDragScale ?? 1;
+  const defaults = DEFAULTS;
+  // Through the validator: the preset file's numbers are checked and normalised (a unit
+  // quaternion), so the design reads back exactly as it is written.
+  return parseDesign({
+    format: 'hedgehog-design',
+    version: 1,
+    name: spec.title,
+    degree,
+    samples,
+    lambda,
+    body: { mass: body.mass, inertia: body.inertia, mesh: `preset:${spec.name}` },
+    air: {
+      density: defaults.air.density,
+      wind: [...defaults.air.wind] as Vec3,
+      rotationalDrag: sampled.rotationalDrag.map((c) => c * scale) as Vec3,
+    },
+    gravity: [...defaults.gravity] as Vec3,
+    initial: { ...structuredClone(defaults.initial), ...structuredClone(spec.initial ?? {}) },
+    sim: { ...defaults.sim, ...(spec.sim ?? {}) },
+    force: { coefficients: force },
+    torque: { coefficients: torque },
+    origin: { force: structuredClone(force), torque: structuredClone(torque) },
+    history: [],
+  });
+}
