@@ -1,0 +1,104 @@
+// What the editor tests do as an animator would: pick arrows on a hedgehog by their place on
+// screen, drag with the mouse in small steps, and compare arrows before and after.
+import type { Page } from 'playwright-core';
+import { settle } from './harness.js';
+
+export type Field = 'force' | 'torque';
+
+/** The front-facing sample nearest to a point of the panel (fractions of its size). */
+export async function sampleNear(page: Page, field: Field, fx: number, fy: number) {
+  return page.evaluate(
+    ([field, fx, fy]) => {
+      const hook = window.__hedgehog!;
+      const view = document.getElementById(`${field}-view`)!.getBoundingClientRect();
+      const x = view.left + view.width * (fx as number);
+      const y = view.top + view.height * (fy as number);
+      let best = { index: -1, x: 0, y: 0, d: Infinity };
+      const count = hook.arrows(field as Field).length / 3;
+      for (let i = 0; i < count; i++) {
+        const s = hook.screenOf(field as Field, i);
+        const d = Math.hypot(s.x - x, s.y - y);
+        if (s.front && d < best.d) best = { index: i, x: s.x, y: s.y, d };
+      }
+      return best;
+    },
+    [field, fx, fy] as const,
+  );
+}
+
+/** A mouse drag from `from` by (dx, dy) in `steps` moves; `beforeUp` runs with the button down. */
+export async function drag(
+  page: Page,
+  from: { x: number; y: number },
+  dx: number,
+  dy: number,
+  options: { steps?: number; beforeUp?: () => Promise<void>; modifier?: 'Shift' | 'Control' } = {},
+): Promise<void> {
+  const steps = options.steps ?? 16;
+  if (options.modifier) await page.keyboard.down(options.modifier);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(from.x + (dx * i) / steps, from.y + (dy * i) / steps);
+  }
+  if (options.beforeUp) await options.beforeUp();
+  await page.mouse.up();
+  if (options.modifier) await page.keyboard.up(options.modifier);
+  await settle(page);
+}
+
+export interface Observed {
+  force: number[];
+  torque: number[];
+  frames: number[];
+  cursor: number;
+  entries: number;
+}
+
+export async function observe(page: Page): Promise<Observed> {
+  return page.evaluate(() => {
+    const hook = window.__hedgehog!;
+    const history = hook.history();
+    return {
+      force: hook.arrows('force'),
+      torque: hook.arrows('torque'),
+      frames: hook.trajectory().frames,
+      cursor: history.cursor,
+      entries: history.entries.length,
+    };
+  });
+}
+
+export interface LastEntry {
+  field: Field;
+  op: string;
+  indices: number[];
+  weights?: number[];
+  factor?: number;
+  angle?: number;
+  axis?: number[];
+  vector?: number[];
+  strength?: number;
+}
+
+export async function lastCommitted(page: Page): Promise<LastEntry> {
+  return (await page.evaluate(() => window.__hedgehog!.lastCommitted())) as LastEntry;
+}
+
+/** |a_i - b_i| per arrow (3-vectors). */
+export function arrowChanges(a: number[], b: number[]): number[] {
+  const out: number[] = [];
+  for (let i = 0; i < a.length; i += 3)
+    out.push(Math.hypot(a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]));
+  return out;
+}
+
+export function lengths(a: number[]): number[] {
+  const out: number[] = [];
+  for (let i = 0; i < a.length; i += 3) out.push(Math.hypot(a[i], a[i + 1], a[i + 2]));
+  return out;
+}
+
+export async function selectTool(page: Page, tool: string): Promise<void> {
+  await page.click(`#tools button[data-tool="${tool}"]`);
+}

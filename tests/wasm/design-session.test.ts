@@ -1,0 +1,112 @@
+// The worker's design session under Node: a stroke's previews are not committed, a commit is
+// one history entry, undo/redo/jump give back exactly the arrows and fall of each state.
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import { loadCore, packageRoot } from '../../web/core/load-node.js';
+import type { HistoryEntry } from '../../web/design/types.js';
+import type { AssetSource } from '../../web/engine/preset-library.js';
+import { relativeError } from '../../web/engine/fields.js';
+import { DesignSession } from '../../web/worker/design-session.js';
+import type { Snapshot } from '../../web/worker/protocol.js';
+
+/** public/ as shipped, with a stand-in leaf spec where the preset file is not there yet. */
+const assets: AssetSource = {
+  async readText(path) {
+    try {
+      return await readFile(join(packageRoot(), 'public', path), 'utf8');
+    } catch (error) {
+      if (path !== 'presets/leaf.json') throw error;
+      return JSON.stringify({
+        name: 'leaf',
+        title: 'Leaf',
+        mesh: 'meshes/leaf.obj',
+        material: { kind: 'thin', arealDensity: 0.15 },
+        rotationalDragScale: 5,
+      });
+    }
+  },
+};
+
+const scale = (indices: number[], factor: number): HistoryEntry => ({
+  field: 'force',
+  op: 'scale',
+  indices,
+  weights: indices.map((_, k) => (k === 0 ? 1 : 0.5)),
+  factor,
+});
+
+let session: DesignSession;
+let start: Snapshot;
+
+beforeAll(async () => {
+  session = new DesignSession(await loadCore(), assets);
+  start = (await session.loadPreset('leaf')).snapshot;
+});
+
+describe('design session', () => {
+  it('a preview changes the arrows and the fall but is not committed', () => {
+    const preview = session.applyEdit(scale([10, 11, 12], 2), true);
+    expect(preview.preview).toBe(true);
+    expect(preview.history.cursor).toBe(0);
+    expect(preview.arrows.force).not.toEqual(start.arrows.force);
+    expect(preview.trajectory.frames).not.toEqual(start.trajectory.frames);
+    expect(session.cancelPreview().arrows.force).toEqual(start.arrows.force);
+  });
+
+  it('a stroke of many previews commits as one entry equal to the last preview', () => {
+    let last: Snapshot | null = null;
+    for (const f of [1.1, 1.4, 1.8, 2.5]) last = session.applyEdit(scale([40, 41, 42], f), true);
+    const committed = session.applyEdit(scale([40, 41, 42], 2.5), false);
+    expect(committed.history.entries).toHaveLength(1);
+    expect(committed.history.cursor).toBe(1);
+    expect(committed.arrows.force).toEqual(last?.arrows.force);
+    expect(committed.trajectory.frames).toEqual(last?.trajectory.frames);
+  });
+
+  it('undo restores the arrows and the fall exactly, redo brings the edit back', () => {
+    const edited = session.jumpTo(1);
+    const undone = session.undo();
+    expect(undone.arrows.force).toEqual(start.arrows.force);
+    expect(undone.trajectory.frames).toEqual(start.trajectory.frames);
+    const redone = session.redo();
+    expect(redone.arrows.force).toEqual(edited.arrows.force);
+    expect(redone.trajectory.frames).toEqual(edited.trajectory.frames);
+  });
+
+  it('refuses a bad edit with a message and keeps the design', () => {
+    const before = session.getDesign().design;
+    expect(() => session.applyEdit({ ...scale([1], 2), factor: Number.NaN }, false)).toThrow(
+      /factor/,
+    );
+    expect(() => session.applyEdit(scale([], 2), false)).toThrow();
+    expect(session.getDesign().design).toEqual(before);
+  });
+
+  it('an edit after an undo drops the undone entries', () => {
+    session.jumpTo(0);
+    const next = session.applyEdit(scale([7], 0.5), false);
+    expect(next.history.entries).toHaveLength(1);
+    expect(next.history.entries[0].factor).toBe(0.5);
+    expect(session.getDesign().design.history).toHaveLength(1);
+  });
+
+  it('a design reopened with its undone entries gives back the same states and cursor', async () => {
+    session.applyEdit(scale([20, 21], 1.5), false);
+    session.applyEdit({ field: 'torque', op: 'smooth', indices: [3, 4, 5], strength: 0.5 }, false);
+    const edited = session.undo();
+    const { design, cursor } = session.getDesign(true);
+    expect(design.history).toHaveLength(3);
+    const other = new DesignSession(await loadCore(), assets);
+    const reopened = await other.openDesign(design, cursor);
+    expect(reopened.snapshot.history).toEqual(edited.history);
+    expect(reopened.snapshot.arrows.force).toEqual(edited.arrows.force);
+    expect(reopened.snapshot.arrows.torque).toEqual(edited.arrows.torque);
+    // Reading the design back re-normalises the initial quaternion (an ulp), hence not exact.
+    const fall = reopened.snapshot.trajectory.frames;
+    expect(fall.length).toBe(edited.trajectory.frames.length);
+    expect(relativeError(fall, edited.trajectory.frames)).toBeLessThan(1e-9);
+    expect(other.redo().arrows.torque).toEqual(session.redo().arrows.torque);
+  });
+});

@@ -1,0 +1,247 @@
+// The preview: the body at the playhead of its fall over a ground plane with soft shadows,
+// the centre-of-mass trail, faint ghosts of earlier poses, and a camera that frames or follows.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { bodyGeometry } from '../render/body-geometry.js';
+import { View } from '../render/view.js';
+import type { BodyMesh, PackedTrajectory } from '../worker/protocol.js';
+
+const STRIDE = 23;
+/** Seconds between two ghosts of the body along the fall. */
+const GHOST_INTERVAL = 0.2;
+const MAX_GHOSTS = 60;
+/** Distance from the camera to the body it follows, in body radii (within 0.3 … 30 m). */
+const FOLLOW_RADII = 7;
+
+export class PreviewPanel {
+  readonly view: View;
+  follow = true;
+  showGhosts = true;
+  private readonly controls: OrbitControls;
+  private readonly sun: THREE.DirectionalLight;
+  private readonly trail: THREE.Line;
+  private readonly travelled: THREE.Line;
+  private readonly ghosts = new THREE.Group();
+  private readonly ghostMaterial = new THREE.MeshStandardMaterial({
+    color: 0x8d6e52,
+    transparent: true,
+    opacity: 0.22,
+    depthWrite: false,
+    side: THREE.DoubleSide,
+  });
+  private readonly bodyPivot = new THREE.Group();
+  private readonly shadowBlob: THREE.Mesh;
+  private geometry: THREE.BufferGeometry | null = null;
+  private trajectory: PackedTrajectory | null = null;
+  private lastFramed = '';
+  private readonly summaryBox: HTMLDivElement;
+
+  constructor(container: HTMLElement) {
+    container.classList.add('preview-view');
+    this.view = new View(container, { background: '#c9d5e2', shadows: true, fov: 40 });
+    this.summaryBox = document.createElement('div');
+    this.summaryBox.className = 'fall-summary';
+    container.append(this.summaryBox);
+    const scene = this.view.scene;
+    scene.fog = new THREE.Fog('#c9d5e2', 8, 30);
+
+    scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x8a7f6a, 1.4));
+    this.sun = new THREE.DirectionalLight(0xffffff, 2.4);
+    this.sun.position.set(1.5, 6, 2.5);
+    this.sun.castShadow = true;
+    const mapSize = this.view.software ? 1024 : 2048;
+    this.sun.shadow.mapSize.set(mapSize, mapSize);
+    this.sun.shadow.radius = 4;
+    this.sun.shadow.bias = -0.0005;
+    const shadowCamera = this.sun.shadow.camera;
+    shadowCamera.left = shadowCamera.bottom = -2.5;
+    shadowCamera.right = shadowCamera.top = 2.5;
+    shadowCamera.near = 0.5;
+    shadowCamera.far = 20;
+    scene.add(this.sun, this.sun.target);
+
+    const ground = new THREE.Mesh(
+      new THREE.PlaneGeometry(60, 60),
+      new THREE.MeshStandardMaterial({ color: 0xe4ddcf, roughness: 1 }),
+    );
+    ground.rotation.x = -Math.PI / 2;
+    ground.receiveShadow = true;
+    scene.add(ground);
+    const grid = new THREE.GridHelper(10, 20, 0x9c9384, 0xbdb5a6);
+    grid.position.y = 0.001;
+    scene.add(grid);
+
+    // A soft dark disc under the body: where it will land reads even when the shadow is tiny.
+    this.shadowBlob = new THREE.Mesh(
+      new THREE.CircleGeometry(1, 32),
+      new THREE.MeshBasicMaterial({
+        color: 0x000000,
+        transparent: true,
+        opacity: 0.12,
+        depthWrite: false,
+      }),
+    );
+    this.shadowBlob.rotation.x = -Math.PI / 2;
+    this.shadowBlob.position.y = 0.002;
+    scene.add(this.shadowBlob);
+
+    this.trail = new THREE.Line(
+      new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ color: 0x5a6b85, transparent: true, opacity: 0.45 }),
+    );
+    this.travelled = new THREE.Line(
+      new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ color: 0xd1401f }),
+    );
+    this.trail.frustumCulled = this.travelled.frustumCulled = false;
+    scene.add(this.trail, this.travelled, this.ghosts, this.bodyPivot);
+
+    this.view.camera.position.set(2.2, 1.6, 3.2);
+    this.controls = new OrbitControls(this.view.camera, this.view.renderer.domElement);
+    this.controls.target.set(0, 1, 0);
+    this.controls.maxPolarAngle = Math.PI / 2 - 0.02;
+    this.controls.addEventListener('change', () => this.view.markDirty());
+    this.controls.update();
+  }
+
+  setBody(mesh: BodyMesh | null): void {
+    this.bodyPivot.clear();
+    this.geometry?.dispose();
+    this.geometry = mesh ? bodyGeometry(mesh) : new THREE.SphereGeometry(0.02, 16, 8);
+    const body = new THREE.Mesh(
+      this.geometry,
+      new THREE.MeshStandardMaterial({ color: 0xc8731f, roughness: 0.7, side: THREE.DoubleSide }),
+    );
+    body.castShadow = true;
+    this.bodyPivot.add(body);
+    const r = this.geometry.boundingSphere?.radius ?? 0.05;
+    this.shadowBlob.scale.setScalar(Math.max(0.02, r * 0.8));
+    this.lastFramed = '';
+  }
+
+  setTrajectory(trajectory: PackedTrajectory, playheadFrame: number): void {
+    this.trajectory = trajectory;
+    const n = trajectory.frameCount;
+    const points = new Float32Array(n * 3);
+    for (let i = 0; i < n; i++) {
+      for (let k = 0; k < 3; k++) points[3 * i + k] = trajectory.frames[i * STRIDE + 1 + k];
+    }
+    for (const line of [this.trail, this.travelled]) {
+      line.geometry.dispose();
+      line.geometry = new THREE.BufferGeometry();
+      line.geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
+    }
+    this.rebuildGhosts();
+    this.frameFall();
+    this.showFrame(playheadFrame);
+  }
+
+  /** Poses the body at frame `index` of the fall. */
+  showFrame(index: number): void {
+    const t = this.trajectory;
+    if (!t || t.frameCount === 0) return;
+    const i = Math.max(0, Math.min(t.frameCount - 1, index));
+    const f = t.frames;
+    const o = i * STRIDE;
+    this.bodyPivot.position.set(f[o + 1], f[o + 2], f[o + 3]);
+    this.bodyPivot.quaternion.set(f[o + 4], f[o + 5], f[o + 6], f[o + 7]);
+    this.shadowBlob.position.set(f[o + 1], 0.002, f[o + 3]);
+    this.travelled.geometry.setDrawRange(0, i + 1);
+    if (this.follow) {
+      const delta = this.bodyPivot.position.clone().sub(this.controls.target);
+      this.controls.target.add(delta);
+      this.view.camera.position.add(delta);
+      this.controls.update();
+    }
+    this.view.markDirty();
+  }
+
+  setFollow(follow: boolean): void {
+    this.follow = follow;
+    if (follow) {
+      const offset = this.view.camera.position.clone().sub(this.controls.target);
+      offset.setLength(this.followDistance());
+      this.controls.target.copy(this.bodyPivot.position);
+      this.view.camera.position.copy(this.bodyPivot.position).add(offset);
+      this.controls.update();
+    } else {
+      this.frameFall();
+    }
+    this.view.markDirty();
+  }
+
+  private followDistance(): number {
+    const r = this.geometry?.boundingSphere?.radius ?? 0.05;
+    return Math.max(0.3, Math.min(30, FOLLOW_RADII * r));
+  }
+
+  /** A one-line description of the fall (its length and how it ended). */
+  summary(text: string): void {
+    this.summaryBox.textContent = text;
+  }
+
+  setGhosts(show: boolean): void {
+    this.showGhosts = show;
+    this.ghosts.visible = show;
+    this.view.markDirty();
+  }
+
+  /**
+   * Aims the camera once per design (later trajectories keep the user's camera): close behind
+   * the body where it follows, else framing the whole fall. The sun's shadow box goes along.
+   */
+  private frameFall(): void {
+    const t = this.trajectory;
+    if (!t || t.frameCount === 0) return;
+    const box = new THREE.Box3();
+    const p = new THREE.Vector3();
+    for (let i = 0; i < t.frameCount; i++) {
+      box.expandByPoint(
+        p.set(t.frames[i * STRIDE + 1], t.frames[i * STRIDE + 2], t.frames[i * STRIDE + 3]),
+      );
+    }
+    box.expandByPoint(p.set(box.min.x, 0, box.min.z));
+    const centre = box.getCenter(new THREE.Vector3());
+    this.sun.position.set(centre.x + 1.5, 6, centre.z + 2.5);
+    this.sun.target.position.set(centre.x, 0, centre.z);
+    const key = `${this.geometry?.uuid}/${this.follow}`;
+    if (key === this.lastFramed) return;
+    this.lastFramed = key;
+    if (this.follow) {
+      const start = p.set(t.frames[1], t.frames[2], t.frames[3]);
+      this.controls.target.copy(start);
+      this.view.camera.position
+        .copy(start)
+        .add(new THREE.Vector3(0.5, 0.28, 1).setLength(this.followDistance()));
+    } else {
+      const size = box.getSize(new THREE.Vector3());
+      const extent = Math.max(size.y, size.x, size.z, 0.5);
+      const distance = (extent * 0.62) / Math.tan((this.view.camera.fov * Math.PI) / 360);
+      this.controls.target.copy(centre);
+      this.view.camera.position
+        .copy(centre)
+        .add(new THREE.Vector3(0.55, 0.25, 1).setLength(distance));
+    }
+    this.controls.update();
+  }
+
+  private rebuildGhosts(): void {
+    this.ghosts.clear();
+    const t = this.trajectory;
+    if (!t || !this.geometry) return;
+    const step = Math.max(1, Math.round(GHOST_INTERVAL * t.fps));
+    const count = Math.min(MAX_GHOSTS, Math.floor((t.frameCount - 1) / step) + 1);
+    const stride = Math.max(step, Math.ceil(t.frameCount / count));
+    for (let i = 0; i < t.frameCount; i += stride) {
+      const o = i * STRIDE;
+      const ghost = new THREE.Mesh(this.geometry, this.ghostMaterial);
+      ghost.position.set(t.frames[o + 1], t.frames[o + 2], t.frames[o + 3]);
+      ghost.quaternion.set(t.frames[o + 4], t.frames[o + 5], t.frames[o + 6], t.frames[o + 7]);
+      this.ghosts.add(ghost);
+    }
+  }
+
+  frame(): void {
+    this.view.renderIfDirty();
+  }
+}

@@ -1,0 +1,341 @@
+// The editor's shell: wires the toolbar, the two hedgehog panels, the preview, parameters
+// and history to the core worker, and applies every snapshot the worker answers with.
+import type { Design, FieldName, HistoryEntry } from '../design/types.js';
+import { HedgehogPanel } from '../editor/hedgehog-panel.js';
+import type { PanelSettings, StrokeSink } from '../editor/hedgehog-panel.js';
+import type { Tool, ToolName } from '../editor/tools.js';
+import { TOOLS, toolNamed } from '../editor/tools.js';
+import { PRESET_NAMES } from '../engine/preset-library.js';
+import { Playback } from '../preview/playback.js';
+import { playbackControls } from '../preview/playback-controls.js';
+import { PreviewPanel } from '../preview/preview-panel.js';
+import type { CoreClient } from '../worker/client.js';
+import type { DesignParams, Loaded, Snapshot } from '../worker/protocol.js';
+import { HistoryList } from './history-list.js';
+import { describeError, Messages } from './messages.js';
+import { ParametersPanel } from './parameters-panel.js';
+import { HELP, installShortcuts } from './shortcuts.js';
+import { splitter } from './splitter.js';
+
+const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+
+/** λ slider position x ↔ λ = 10^x (the fit's regularisation spans decades). */
+const lambdaOf = (x: number) => Math.round(10 ** x * 1e4) / 1e4;
+
+export class App {
+  readonly panels: Record<FieldName, HedgehogPanel>;
+  readonly preview: PreviewPanel;
+  readonly playback = new Playback();
+  readonly messages: Messages;
+  snapshot: Snapshot | null = null;
+  loaded: Loaded | null = null;
+  lastCommitted: HistoryEntry | null = null;
+  private tool: Tool = toolNamed('scale');
+  private lambda = 1;
+  private readonly settings: PanelSettings;
+  private readonly history: HistoryList;
+  private readonly params: ParametersPanel;
+  private readonly toolButtons = new Map<ToolName, HTMLButtonElement>();
+  private presetTitle = '';
+  private lastFrameTime = 0;
+  client: CoreClient;
+  /** The last design with all its entries, kept to restore a restarted worker. */
+  private backup: { design: Design; cursor: number } | null = null;
+  private backupTimer: ReturnType<typeof setTimeout> | undefined;
+  restarts = 0;
+
+  constructor(private readonly startClient: () => CoreClient) {
+    this.client = this.attach(startClient());
+    this.messages = new Messages(byId('message'), byId('message-text'), byId('message-close'));
+    const brush = byId<HTMLInputElement>('brush');
+    this.settings = {
+      tool: () => this.tool,
+      lambda: () => this.lambda,
+      brushRadius: Number(brush.value),
+      onBrushRadius: (r) => this.setBrushRadius(r),
+    };
+    const sink = (): StrokeSink => ({
+      preview: (entry) => this.previewEdit(entry),
+      commit: (entry) => this.commitEdit(entry),
+      cancel: () => this.run(this.client.cancelPreview()),
+    });
+    this.panels = {
+      force: new HedgehogPanel({
+        field: 'force',
+        title: 'Force coefficients c<sub>F</sub> <small>(drag, lift)</small>',
+        unit: 'm²',
+        container: byId('force-view'),
+        sink: sink(),
+        settings: this.settings,
+      }),
+      torque: new HedgehogPanel({
+        field: 'torque',
+        title: 'Torque coefficients c<sub>T</sub>',
+        unit: 'm³',
+        container: byId('torque-view'),
+        sink: sink(),
+        settings: this.settings,
+      }),
+    };
+    this.preview = new PreviewPanel(byId('preview-view'));
+    playbackControls(byId('playback'), this.playback, this.preview);
+    this.playback.onChange(() => this.showPlayhead());
+    this.history = new HistoryList(byId('history'), (index) => this.run(this.client.jumpTo(index)));
+    this.params = new ParametersPanel(byId('params'), (change) => this.setParams(change));
+    this.buildToolbar();
+    splitter(byId('splitter'), byId('workspace'));
+    installShortcuts({
+      undo: () => this.undo(),
+      redo: () => this.redo(),
+      tool: (key) => {
+        const tool = TOOLS.find((t) => t.key === key);
+        if (tool) this.selectTool(tool.name);
+        return tool !== undefined;
+      },
+      brush: (factor) => this.setBrushRadius(this.settings.brushRadius * factor),
+      playPause: () => this.playback.toggle(),
+      escape: () => {
+        for (const panel of Object.values(this.panels)) {
+          if (panel.stroking) panel.cancelStroke();
+          else panel.clearSelection();
+        }
+        byId('help').hidden = true;
+      },
+      help: () => (byId('help').hidden = !byId('help').hidden),
+    });
+    requestAnimationFrame((t) => this.animate(t));
+  }
+
+  async loadPreset(name: string): Promise<void> {
+    try {
+      const loaded = await this.client.loadPreset(name);
+      this.open(loaded);
+      this.playback.time = 0;
+      this.playback.playing = true;
+      byId<HTMLSelectElement>('preset').value = name;
+    } catch (error) {
+      this.messages.error(`Could not load the preset "${name}": ${describeError(error)}`);
+      const current = this.backup?.design.body.mesh;
+      if (typeof current === 'string' && current.startsWith('preset:')) {
+        byId<HTMLSelectElement>('preset').value = current.slice('preset:'.length);
+      }
+    }
+  }
+
+  private open(loaded: Loaded): void {
+    this.loaded = loaded;
+    this.presetTitle = loaded.snapshot.name;
+    (['force', 'torque'] as const).forEach((field) =>
+      this.panels[field].load(loaded.directions, loaded.mesh, loaded.originScale[field]),
+    );
+    this.preview.setBody(loaded.mesh);
+    this.snapshot = null;
+    this.lastCommitted = null;
+    this.apply(loaded.snapshot);
+  }
+
+  private attach(client: CoreClient): CoreClient {
+    client.onFailure = (error) => void this.restart(error.message);
+    return client;
+  }
+
+  /**
+   * A crashed or hung worker: a new one, given the last design and its whole history, so
+   * that the views come back as they were without a reload.
+   */
+  private async restart(reason: string): Promise<void> {
+    for (const panel of Object.values(this.panels)) panel.cancelStroke();
+    this.messages.error(`The aerodynamics core stopped (${reason}); restarting it…`);
+    this.restarts += 1;
+    const client = this.attach(this.startClient());
+    this.client = client;
+    try {
+      await client.whenReady();
+      const saved = this.backup;
+      const loaded = saved
+        ? await client.openDesign(saved.design, saved.cursor)
+        : await client.loadPreset(byId<HTMLSelectElement>('preset').value);
+      const time = this.playback.time;
+      this.open(loaded);
+      this.playback.seek(time);
+      this.messages.info('The core was restarted; your design and its history are back.');
+    } catch (error) {
+      if (client === this.client)
+        this.messages.error(`The core could not be restarted: ${describeError(error)}`);
+    }
+  }
+
+  /** Asks the worker for a copy of the design soon after a change (for a restart). */
+  private scheduleBackup(): void {
+    clearTimeout(this.backupTimer);
+    this.backupTimer = setTimeout(() => {
+      const client = this.client;
+      client.getDesign(true).then(
+        (copy) => {
+          if (client === this.client) this.backup = copy;
+        },
+        () => undefined,
+      );
+    }, 150);
+  }
+
+  undo(): void {
+    if (this.snapshot && this.snapshot.history.cursor > 0) this.run(this.client.undo());
+  }
+
+  redo(): void {
+    const h = this.snapshot?.history;
+    if (h && h.cursor < h.entries.length) this.run(this.client.redo());
+  }
+
+  selectTool(name: ToolName): void {
+    this.tool = toolNamed(name);
+    for (const [n, button] of this.toolButtons)
+      button.setAttribute('aria-checked', String(n === name));
+  }
+
+  private previewEdit(entry: HistoryEntry): void {
+    this.client.preview(entry).then(
+      (snapshot) => snapshot && this.apply(snapshot),
+      (error: unknown) => this.messages.error(`Edit refused: ${describeError(error)}`),
+    );
+  }
+
+  commitEdit(entry: HistoryEntry): void {
+    this.client.commit(entry).then(
+      (snapshot) => {
+        this.lastCommitted = entry;
+        this.apply(snapshot);
+      },
+      (error: unknown) => {
+        this.messages.error(`Edit refused: ${describeError(error)}; the design is unchanged`);
+        this.run(this.client.cancelPreview());
+      },
+    );
+  }
+
+  private setParams(change: Partial<DesignParams>): void {
+    this.run(this.client.setParams(change));
+  }
+
+  /** Applies a worker answer, or shows its error (the design stays as it was). */
+  private run(request: Promise<Snapshot>): void {
+    request.then(
+      (snapshot) => this.apply(snapshot),
+      (error: unknown) => {
+        this.messages.error(describeError(error));
+        if (this.snapshot) this.showSnapshot(this.snapshot);
+      },
+    );
+  }
+
+  private apply(snapshot: Snapshot): void {
+    if (this.snapshot && snapshot.revision < this.snapshot.revision) return;
+    this.snapshot = snapshot;
+    this.showSnapshot(snapshot);
+  }
+
+  private showSnapshot(snapshot: Snapshot): void {
+    this.panels.force.setArrows(snapshot.arrows.force);
+    this.panels.torque.setArrows(snapshot.arrows.torque);
+    const trajectory = snapshot.trajectory;
+    this.playback.setTrajectory(trajectory.frameCount, trajectory.fps);
+    this.preview.setTrajectory(trajectory, this.playback.frame);
+    for (const panel of Object.values(this.panels)) {
+      panel.setWindPath(trajectory.frames, trajectory.frameCount);
+    }
+    this.showPlayhead();
+    if (!snapshot.preview) {
+      this.scheduleBackup();
+      this.history.show(snapshot.history, this.presetTitle);
+      this.params.show(snapshot.params);
+      byId<HTMLButtonElement>('undo').disabled = snapshot.history.cursor === 0;
+      byId<HTMLButtonElement>('redo').disabled =
+        snapshot.history.cursor >= snapshot.history.entries.length;
+      this.lambda = snapshot.params.lambda;
+      this.showLambda();
+    }
+    const end = { ground: 'lands', duration: 'still falling at the end', diverged: 'diverged' }[
+      trajectory.end
+    ];
+    const last = trajectory.frameCount - 1;
+    this.preview.summary(
+      `${(last / trajectory.fps || 0).toFixed(2)} s · ${end}${snapshot.preview ? ' · preview' : ''}`,
+    );
+  }
+
+  private showPlayhead(): void {
+    const frame = this.playback.frame;
+    this.preview.showFrame(frame);
+    for (const panel of Object.values(this.panels)) panel.setPlayhead(frame);
+  }
+
+  private setBrushRadius(radius: number): void {
+    const r = Math.round(Math.max(6, Math.min(240, radius)));
+    byId<HTMLInputElement>('brush').value = String(r);
+    byId('brush-value').textContent = `${r} px`;
+    for (const panel of Object.values(this.panels)) panel.setBrushRadius(r);
+  }
+
+  private showLambda(): void {
+    const slider = byId<HTMLInputElement>('lambda');
+    if (document.activeElement !== slider)
+      slider.value = String(Math.log10(Math.max(1e-2, this.lambda)));
+    byId('lambda-value').textContent = this.lambda.toFixed(2);
+  }
+
+  private buildToolbar(): void {
+    const presets = byId<HTMLSelectElement>('preset');
+    for (const name of PRESET_NAMES) presets.add(new Option(name, name));
+    presets.addEventListener('change', () => void this.loadPreset(presets.value));
+    const tools = byId('tools');
+    for (const tool of TOOLS) {
+      const button = document.createElement('button');
+      button.textContent = tool.label;
+      button.title = tool.tooltip;
+      button.setAttribute('role', 'radio');
+      button.dataset.tool = tool.name;
+      button.addEventListener('click', () => this.selectTool(tool.name));
+      tools.append(button);
+      this.toolButtons.set(tool.name, button);
+    }
+    this.selectTool('scale');
+    const brush = byId<HTMLInputElement>('brush');
+    brush.addEventListener('input', () => this.setBrushRadius(Number(brush.value)));
+    const lambda = byId<HTMLInputElement>('lambda');
+    lambda.addEventListener('input', () => {
+      byId('lambda-value').textContent = lambdaOf(Number(lambda.value)).toFixed(2);
+    });
+    lambda.addEventListener('change', () => {
+      this.lambda = lambdaOf(Number(lambda.value));
+      this.setParams({ lambda: this.lambda });
+    });
+    byId('undo').addEventListener('click', () => this.undo());
+    byId('redo').addEventListener('click', () => this.redo());
+    const help = byId('help');
+    byId('help-list').replaceChildren(
+      ...HELP.flatMap(([keys, what]) => {
+        const dt = document.createElement('dt');
+        dt.textContent = keys;
+        const dd = document.createElement('dd');
+        dd.textContent = what;
+        return [dt, dd];
+      }),
+    );
+    byId('help-button').addEventListener('click', () => (help.hidden = !help.hidden));
+    byId('help-close').addEventListener('click', () => (help.hidden = true));
+    help.addEventListener('click', (e) => {
+      if (e.target === help) help.hidden = true;
+    });
+  }
+
+  private animate(time: number): void {
+    const seconds = this.lastFrameTime ? Math.min(0.1, (time - this.lastFrameTime) / 1000) : 0;
+    this.lastFrameTime = time;
+    this.playback.advance(seconds);
+    this.panels.force.frame();
+    this.panels.torque.frame();
+    this.preview.frame();
+    requestAnimationFrame((t) => this.animate(t));
+  }
+}

@@ -1,0 +1,73 @@
+// A small read-only window on the editor for the browser tests (window.__hedgehog): the
+// arrows, the fall, the history, screen positions of samples and pixel counts of each view.
+import type { FieldName, HistoryEntry } from '../design/types.js';
+import type { App } from './app.js';
+
+export interface TestHook {
+  ready: boolean;
+  busy(): number;
+  revision(): number;
+  arrows(field: FieldName): number[];
+  trajectory(): { frameCount: number; end: string; frames: number[] };
+  history(): { entries: unknown[]; cursor: number };
+  lastCommitted(): unknown;
+  selection(field: FieldName): { indices: number[]; weights: number[] };
+  screenOf(field: FieldName, index: number): { x: number; y: number; front: boolean };
+  footprintAt(field: FieldName, x: number, y: number): { indices: number[]; weights: number[] };
+  pixels(view: FieldName | 'preview'): {
+    width: number;
+    height: number;
+    drawn: number;
+    colours: number;
+  };
+  message(): string;
+  playing(): boolean;
+  pause(): void;
+  /** Stops the worker as a crash would; the app restarts it. */
+  killWorker(): void;
+  restarts(): number;
+  /** Commits an edit as a finished stroke would (to check how a refused edit is shown). */
+  commit(entry: unknown): void;
+}
+
+declare global {
+  interface Window {
+    __hedgehog?: TestHook;
+  }
+}
+
+export function installTestHook(app: App): TestHook {
+  const hook: TestHook = {
+    ready: false,
+    busy: () => (app.client.alive ? app.client.busy : 1),
+    revision: () => app.snapshot?.revision ?? 0,
+    arrows: (field) => Array.from(app.snapshot?.arrows[field] ?? []),
+    trajectory: () => {
+      const t = app.snapshot?.trajectory;
+      return {
+        frameCount: t?.frameCount ?? 0,
+        end: t?.end ?? '',
+        frames: Array.from(t?.frames ?? []),
+      };
+    },
+    history: () => structuredClone(app.snapshot?.history ?? { entries: [], cursor: 0 }),
+    lastCommitted: () => structuredClone(app.lastCommitted),
+    selection: (field) => app.panels[field].selection.toEntry(),
+    screenOf: (field, index) => app.panels[field].screenOf(index),
+    footprintAt: (field, x, y) => {
+      const rect = app.panels[field].view.container.getBoundingClientRect();
+      return app.panels[field].footprintAt({ x: x - rect.left, y: y - rect.top });
+    },
+    pixels: (view) => (view === 'preview' ? app.preview.view : app.panels[view].view).pixelStats(),
+    message: () => app.messages.current,
+    playing: () => app.playback.playing,
+    pause: () => {
+      app.playback.playing = false;
+    },
+    commit: (entry) => app.commitEdit(entry as HistoryEntry),
+    killWorker: () => app.client.kill('killed by a test'),
+    restarts: () => app.restarts,
+  };
+  window.__hedgehog = hook;
+  return hook;
+}

@@ -1,0 +1,223 @@
+// The main thread's handle on the core worker: one promise per request id, stroke previews
+// coalesced (at most one in flight, only the latest waiting), and a watchdog that declares
+// the worker dead when it crashes or stops answering.
+import type { Design, HistoryEntry } from '../design/types.js';
+import type {
+  Calls,
+  CallType,
+  DesignParams,
+  Loaded,
+  Request,
+  Snapshot,
+  WorkerMessage,
+} from './protocol.js';
+
+/** A request the worker refused or failed on; the design in the worker is unchanged. */
+export class WorkerError extends Error {
+  constructor(
+    message: string,
+    readonly kind: string,
+  ) {
+    super(message);
+    this.name = 'WorkerError';
+  }
+}
+
+interface Pending {
+  resolve: (value: unknown) => void;
+  reject: (error: Error) => void;
+  sent: number;
+}
+
+/** A request unanswered for this long means the worker hangs. */
+const HANG_TIMEOUT_MS = 20_000;
+
+type ArgsOf<K extends CallType> = Calls[K]['args'];
+
+export class CoreClient {
+  private nextId = 1;
+  private readonly pending = new Map<number, Pending>();
+  private readonly ready: Promise<void>;
+  private dead = false;
+  private readonly watchdog: ReturnType<typeof setInterval>;
+  /** Called once when the worker crashed, hung or was stopped; pending requests are rejected. */
+  onFailure: ((error: WorkerError) => void) | null = null;
+  private previewInFlight = false;
+  private queuedPreview: {
+    entry: HistoryEntry;
+    resolve: (s: Snapshot | null) => void;
+    reject: (e: Error) => void;
+  } | null = null;
+
+  constructor(private readonly worker: Worker) {
+    this.ready = new Promise((resolve, reject) => {
+      worker.addEventListener('message', (event: MessageEvent<WorkerMessage>) => {
+        const message = event.data;
+        if (!('id' in message)) {
+          if (message.ok) resolve();
+          else reject(new WorkerError(message.error.message, message.error.name));
+          return;
+        }
+        const pending = this.pending.get(message.id);
+        if (!pending) return;
+        this.pending.delete(message.id);
+        if (message.ok) pending.resolve(message.result);
+        else pending.reject(new WorkerError(message.error.message, message.error.name));
+      });
+      worker.addEventListener('error', (event) => {
+        event.preventDefault();
+        const error = new WorkerError(event.message || 'the core worker failed', 'WorkerCrash');
+        reject(error);
+        this.fail(error);
+      });
+    });
+    this.ready.catch(() => undefined);
+    this.watchdog = setInterval(() => {
+      const now = performance.now();
+      for (const p of this.pending.values()) {
+        if (now - p.sent > HANG_TIMEOUT_MS) {
+          this.fail(new WorkerError('the core worker stopped answering', 'WorkerHang'));
+          return;
+        }
+      }
+    }, 1000);
+  }
+
+  get alive(): boolean {
+    return !this.dead;
+  }
+
+  /** Stops the worker for good (as a crash would: pending requests fail, onFailure runs). */
+  kill(reason = 'the core worker was stopped'): void {
+    this.fail(new WorkerError(reason, 'WorkerCrash'));
+  }
+
+  private fail(error: WorkerError): void {
+    if (this.dead) return;
+    this.dead = true;
+    clearInterval(this.watchdog);
+    this.worker.terminate();
+    this.queuedPreview?.reject(error);
+    this.queuedPreview = null;
+    for (const p of this.pending.values()) p.reject(error);
+    this.pending.clear();
+    this.onFailure?.(error);
+  }
+
+  /** The worker for the app's core, bundled by Vite as a module worker. */
+  static start(): CoreClient {
+    const worker = new Worker(new URL('./core-worker.ts', import.meta.url), {
+      type: 'module',
+      name: 'hedgehog-core',
+    });
+    return new CoreClient(worker);
+  }
+
+  whenReady(): Promise<void> {
+    return this.ready;
+  }
+
+  /** Requests not yet answered (previews included). */
+  get busy(): number {
+    return this.pending.size + (this.queuedPreview ? 1 : 0);
+  }
+
+  call<K extends CallType>(type: K, args: ArgsOf<K>): Promise<Calls[K]['result']> {
+    const id = this.nextId++;
+    const request = { ...args, id, type } as Request;
+    return new Promise((resolve, reject) => {
+      if (this.dead) {
+        reject(new WorkerError('the core worker is not running', 'WorkerCrash'));
+        return;
+      }
+      this.pending.set(id, {
+        resolve: resolve as (v: unknown) => void,
+        reject,
+        sent: performance.now(),
+      });
+      this.ready.then(
+        () => this.worker.postMessage(request),
+        (error: Error) => {
+          this.pending.delete(id);
+          reject(error);
+        },
+      );
+    });
+  }
+
+  loadPreset(name: string): Promise<Loaded> {
+    return this.call('loadPreset', { name });
+  }
+
+  /**
+   * The stroke so far, applied to the stroke's starting state and not committed. Resolves
+   * with null where a later preview replaced this one before it was sent.
+   */
+  preview(entry: HistoryEntry): Promise<Snapshot | null> {
+    return new Promise((resolve, reject) => {
+      if (this.previewInFlight) {
+        this.queuedPreview?.resolve(null);
+        this.queuedPreview = { entry, resolve, reject };
+        return;
+      }
+      this.sendPreview(entry, resolve, reject);
+    });
+  }
+
+  /** Ends a stroke: the entry becomes one history entry. Queued previews are dropped. */
+  commit(entry: HistoryEntry): Promise<Snapshot> {
+    this.dropQueuedPreview();
+    return this.call('applyEdit', { entry, preview: false });
+  }
+
+  /** Gives a stroke up: the state at the history's cursor again. */
+  cancelPreview(): Promise<Snapshot> {
+    this.dropQueuedPreview();
+    return this.call('cancelPreview', {});
+  }
+
+  undo(): Promise<Snapshot> {
+    return this.call('undo', {});
+  }
+
+  redo(): Promise<Snapshot> {
+    return this.call('redo', {});
+  }
+
+  jumpTo(index: number): Promise<Snapshot> {
+    return this.call('jumpTo', { index });
+  }
+
+  getDesign(withRedo = false): Promise<{ design: Design; cursor: number }> {
+    return this.call('getDesign', { withRedo });
+  }
+
+  openDesign(design: Design, cursor?: number): Promise<Loaded> {
+    return this.call('openDesign', { design, cursor });
+  }
+
+  setParams(params: Partial<DesignParams>): Promise<Snapshot> {
+    return this.call('setParams', { params });
+  }
+
+  private sendPreview(
+    entry: HistoryEntry,
+    resolve: (s: Snapshot | null) => void,
+    reject: (e: Error) => void,
+  ): void {
+    this.previewInFlight = true;
+    this.call('applyEdit', { entry, preview: true })
+      .then(resolve, reject)
+      .finally(() => {
+        this.previewInFlight = false;
+        const next = this.queuedPreview;
+        this.queuedPreview = null;
+        if (next) this.sendPreview(next.entry, next.resolve, next.reject);
+      });
+  }
+
+  private dropQueuedPreview(): void {
+    this.queuedPreview?.resolve(null);
+    this.queuedPreview = null;
+  }
+}

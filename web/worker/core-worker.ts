@@ -1,0 +1,64 @@
+// The module Web Worker that holds the WebAssembly core and the design session: it answers
+// each request of protocol.ts in order, with its result's buffers transferred.
+import createHedgehogCore from '../../build/wasm/hedgehog-core.mjs';
+import wasmUrl from '../../build/wasm/hedgehog-core.wasm?url';
+import { HedgehogCore } from '../core/core.js';
+import { DesignSession } from './design-session.js';
+import { FetchAssets } from './fetch-assets.js';
+import type { Calls, CallType, ReadyMessage, Reply, Request, WorkerErrorInfo } from './protocol.js';
+import { transferablesOf } from './protocol.js';
+
+const scope = self as unknown as DedicatedWorkerGlobalScope;
+
+function errorInfo(error: unknown): WorkerErrorInfo {
+  if (error instanceof Error) return { name: error.name, message: error.message };
+  return { name: 'Error', message: String(error) };
+}
+
+async function start(): Promise<DesignSession> {
+  const wasm = await createHedgehogCore({ locateFile: () => wasmUrl });
+  return new DesignSession(new HedgehogCore(wasm), new FetchAssets(`${scope.location.origin}/`));
+}
+
+type Handler<K extends CallType> = (
+  session: DesignSession,
+  request: Extract<Request, { type: K }>,
+) => Calls[K]['result'] | Promise<Calls[K]['result']>;
+
+const handlers: { [K in CallType]: Handler<K> } = {
+  loadPreset: (s, r) => s.loadPreset(r.name),
+  applyEdit: (s, r) => s.applyEdit(r.entry, r.preview),
+  cancelPreview: (s) => s.cancelPreview(),
+  undo: (s) => s.undo(),
+  redo: (s) => s.redo(),
+  jumpTo: (s, r) => s.jumpTo(r.index),
+  setParams: (s, r) => s.setParams(r.params),
+  getDesign: (s, r) => s.getDesign(r.withRedo),
+  openDesign: (s, r) => s.openDesign(r.design, r.cursor),
+};
+
+const session = start();
+session.then(
+  () => scope.postMessage({ type: 'ready', ok: true } satisfies ReadyMessage),
+  (error: unknown) =>
+    scope.postMessage({ type: 'ready', ok: false, error: errorInfo(error) } satisfies ReadyMessage),
+);
+
+// Requests are handled one after another, in the order they came, even the asynchronous ones.
+let queue: Promise<void> = Promise.resolve();
+
+scope.onmessage = (event: MessageEvent<Request>) => {
+  const request = event.data;
+  queue = queue.then(async () => {
+    let reply: Reply;
+    try {
+      const handler = handlers[request.type] as Handler<CallType>;
+      const result = await handler(await session, request as never);
+      reply = { id: request.id, type: request.type, ok: true, result } as Reply;
+    } catch (error) {
+      reply = { id: request.id, type: request.type, ok: false, error: errorInfo(error) };
+    }
+    const transfer = reply.ok ? transferablesOf(reply.result) : [];
+    scope.postMessage(reply, transfer);
+  });
+};
