@@ -1,15 +1,13 @@
 #!/usr/bin/env bash
-# Sets up a fresh clone and starts Hedgehog. The browser editor is not built yet (issue 3):
-# for now this builds the core and the command-line tool and says how to use them.
+# Sets up a fresh clone (toolchain, npm ci, the WebAssembly core, the CLI) and starts the
+# Hedgehog editor: a production build served on http://127.0.0.1:${PORT:-4173}/.
+#   PORT=8080 bash scripts/start.sh     another port;  HOST=0.0.0.0 to serve beyond this machine
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cat <<MSG
-
-Hedgehog's core and command line are built. The browser editor is not part of this build yet.
-Try:
-  npx --no-install hedgehog preset --list
-  npx --no-install hedgehog preset leaf -o leaf.json
-  npx --no-install hedgehog simulate leaf.json -o fall.csv
-  npm run bench
-MSG
+npx vite build --logLevel warn
+port=${PORT:-4173}
+echo
+echo "Hedgehog is at http://${HOST:-127.0.0.1}:${port}/   (Ctrl+C stops it)"
+echo "The command line: npx --no-install hedgehog --help"
+exec npx vite preview --host "${HOST:-127.0.0.1}" --port "$port" --strictPort

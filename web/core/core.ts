@@ -72,6 +72,9 @@ export interface MeshFields {
 
 type Input = { data: ArrayLike<number>; int?: boolean } | null;
 
+/** Fitters (factorisations for distinct λ) kept alive at once. */
+const MAX_FITTERS = 6;
+
 export class HedgehogCore {
   private readonly fitters = new Map<string, Fitter>();
 
@@ -112,15 +115,26 @@ export class HedgehogCore {
     return out;
   }
 
-  /** The fitter for (M, N, λ), created once and kept. */
+  /**
+   * The fitter for (M, N, λ), kept for reuse: the most recently used MAX_FITTERS stay alive
+   * (each holds a factorisation of several MB in the core), older ones are destroyed.
+   */
   fitter(samples: number, degree: number, lambda: number): Fitter {
     const key = `${samples}/${degree}/${lambda}`;
     let fitter = this.fitters.get(key);
-    if (!fitter) {
+    if (fitter) {
+      this.fitters.delete(key); // re-inserted below: the Map's order is the LRU order
+    } else {
       const handle = this.wasm._hh_fitter_create(samples, degree, lambda);
       if (handle <= 0) throw new CoreError(this.lastError());
       fitter = new Fitter(this, handle, samples, degree, lambda);
-      this.fitters.set(key, fitter);
+    }
+    this.fitters.set(key, fitter);
+    while (this.fitters.size > MAX_FITTERS) {
+      const [oldestKey, oldest] = this.fitters.entries().next().value as [string, Fitter];
+      this.fitters.delete(oldestKey);
+      oldest.destroyed = true;
+      this.wasm._hh_fitter_destroy(oldest.handle);
     }
     return fitter;
   }
@@ -254,6 +268,9 @@ export class HedgehogCore {
 
 /** The regularised fit for one (M, N, λ): edits, the dense reference, fits from zero. */
 export class Fitter {
+  /** Set when the core evicted this fitter: ask core.fitter() for a live one. */
+  destroyed = false;
+
   constructor(
     private readonly core: HedgehogCore,
     readonly handle: number,
@@ -271,9 +288,14 @@ export class Fitter {
     return this.apply(request, true);
   }
 
+  private live(): number {
+    if (this.destroyed) throw new Error('Fitter used after the core evicted it');
+    return this.handle;
+  }
+
   /** Forgets the dense form's cached factor: the next editDense solves from scratch. */
   dropDenseFactor(): void {
-    this.core.wasm._hh_fitter_drop_dense_factor(this.handle);
+    this.core.wasm._hh_fitter_drop_dense_factor(this.live());
   }
 
   /** Coefficients fitted from A = 0 to target arrows (M x 3): how presets get their fields. */
@@ -283,7 +305,7 @@ export class Fitter {
     const [coefficients, arrows] = this.core.run(
       [{ data: target }],
       [this.core.shCount(this.degree) * 3, m3],
-      ([t], [a, c]) => this.core.wasm._hh_fit_arrows(this.handle, t, a, c),
+      ([t], [a, c]) => this.core.wasm._hh_fit_arrows(this.live(), t, a, c),
     );
     return { coefficients, arrows };
   }
@@ -291,7 +313,7 @@ export class Fitter {
   /** C = Y A at the samples. */
   arrows(coefficients: ArrayLike<number>): Float64Array {
     const [c] = this.core.run([{ data: coefficients }], [this.samples * 3], ([a], [o]) =>
-      this.core.wasm._hh_arrows(this.handle, a, o),
+      this.core.wasm._hh_arrows(this.live(), a, o),
     );
     return c;
   }
@@ -320,7 +342,7 @@ export class Fitter {
       ([a, c, o, p, i, w], [ao, co]) =>
         (dense ? wasm._hh_edit_dense : wasm._hh_edit).call(
           wasm,
-          this.handle,
+          this.live(),
           a,
           c,
           o,
