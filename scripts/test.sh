@@ -7,10 +7,14 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh --browser
 echo "== lint"
 npm run --silent lint
+reports=build/test-reports
+rm -rf "$reports" && mkdir -p "$reports"
 echo "== native core tests"
 bash scripts/build-native.sh
-./build/native/core_tests
+./build/native/core_tests | tee "$reports/native.txt"
 echo "== vitest: units, wasm core, CLI"
-npx vitest run
+npx vitest run --reporter=default --reporter=json --outputFile.json="$reports/vitest.json"
 echo "== browser end-to-end (headless Chromium)"
-npx vitest run -c vitest.browser.config.ts
+npx vitest run -c vitest.browser.config.ts --reporter=default --reporter=json \
+  --outputFile.json="$reports/browser.json"
+node scripts/summarize-tests.mjs "$reports"
