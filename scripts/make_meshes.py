@@ -238,14 +238,17 @@ def hat():
 
 
 def maple_seed():
-    """Maple samara: a seed pod (nutlet, about 9 x 7 mm, bulging 2.5 mm) at x = 0..9 mm
+    """Maple samara: a seed pod (nutlet, about 13 x 9 mm, bulging 2.5 mm) at x = 0..13 mm
     and a wing blade to x = 38 mm, up to 11 mm wide, its straight leading edge at +z; the
-    blade is pitched 12 degrees nose-up (trailing edge -z lower) outboard of the nutlet so
-    that the falling seed is driven to spin about y. Thin shell; the nutlet's mass is the
-    preset's point mass at the landmark "nutlet" (4.6 mm, 1.2 mm, 0 before centring;
-    the OBJ header gives it in the file's coordinates)."""
+    blade twists to 12 degrees nose-up (trailing edge -z lower) from x = 8 to 17 mm so
+    that the falling seed is driven to spin about y. Thin shell; the seed's mass is the
+    preset's point mass at the landmark "seed" (9.6 mm, 1.2 mm, -2.5 mm before centring;
+    the OBJ header gives it in the file's coordinates): inside the pod, toward its outer,
+    trailing part, so that the whole samara's centre of mass lies about 30% of the span
+    from the root and, chordwise, under the blade's centre of pressure when it falls flat
+    (docs/presets.md)."""
     length = 0.038
-    nut_c, nut_rx, nut_rz = 0.0046, 0.0046, 0.0035
+    nut_c, nut_rx, nut_rz = 0.0065, 0.0065, 0.0045
     wing_start, chord_max = 0.15, 0.015
     pitch = math.radians(12)
     le = 0.0035
@@ -287,7 +290,7 @@ def maple_seed():
             row.append(m.add([x, height(x, z, u), z]))
         rows.append(row)
     stitch(m, rows, closed_rows=False)
-    m.landmarks["nutlet"] = [nut_c, 0.0012, 0.0]
+    m.landmarks["seed"] = [0.0096, 0.0012, -0.0025]
     return m
 
 

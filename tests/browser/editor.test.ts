@@ -4,7 +4,7 @@
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, openEditor, screenshot, settle } from './harness.js';
-import type { Observed } from './helpers.js';
+import type { LastEntry, Observed } from './helpers.js';
 import {
   arrowChanges,
   drag,
@@ -293,6 +293,84 @@ describe('the editor', () => {
   });
 });
 
+describe('the mirror option', () => {
+  it('a scale stroke with mirror on changes the brushed arrows and their mirror images; undo restores both', async () => {
+    await page.selectOption('#preset', 'leaf');
+    await settle(page);
+    await page.evaluate(() => window.__hedgehog!.pause());
+    await selectTool(page, 'scale');
+    await page.keyboard.press('i');
+    expect(await page.evaluate(() => window.__hedgehog!.mirror())).toBe(true);
+    expect(await page.getAttribute('#mirror', 'aria-pressed')).toBe('true');
+    const symmetry = (await page.evaluate(() => window.__hedgehog!.symmetry()))!;
+    expect(symmetry.normal).toEqual([0, 0, 1]); // the leaf's midrib plane
+    expect(symmetry.error).toBeLessThan(1e-6);
+
+    const before = await observe(page);
+    const start = await sampleNear(page, 'force', 0.5, 0.35);
+    await drag(page, start, 0, -80, {
+      beforeUp: async () => {
+        await settle(page);
+        await screenshot(page, '14-mirror-dragging');
+      },
+    });
+    const after = await observe(page);
+    await screenshot(page, '15-mirror-committed');
+
+    // One stroke: two entries of one group, one undo step, one line in the history list.
+    const { entries, cursor } = (await page.evaluate(() => window.__hedgehog!.history())) as {
+      entries: LastEntry[];
+      cursor: number;
+    };
+    expect(cursor).toBe(2);
+    const [edit, mirrored] = entries;
+    expect(edit.indices).toContain(start.index);
+    expect((mirrored as unknown as { group: number }).group).toBe(
+      (edit as unknown as { group: number }).group,
+    );
+    expect(mirrored.factor).toBe(edit.factor);
+    const own = new Set(edit.indices);
+    const images = edit.indices.map((i) => symmetry.map[i]).filter((j) => !own.has(j));
+    expect(new Set(mirrored.indices)).toEqual(new Set(images));
+    expect(await page.locator('#history li').count()).toBe(2);
+
+    // The brushed arrow and its mirror image both grow, by about the same ratio; arrows far
+    // from both brushes hardly move.
+    const lenBefore = lengths(before.force);
+    const lenAfter = lengths(after.force);
+    const image = symmetry.map[start.index];
+    const ratio = lenAfter[start.index] / lenBefore[start.index];
+    const imageRatio = lenAfter[image] / lenBefore[image];
+    expect(ratio).toBeGreaterThan(1 + 0.8 * (edit.factor! - 1));
+    expect(imageRatio).toBeGreaterThan(1 + 0.8 * (edit.factor! - 1));
+    expect(Math.abs(imageRatio - ratio) / ratio).toBeLessThan(0.1);
+    const { changedIn, changedOut } = leakage(before.force, after.force, [
+      ...edit.indices,
+      ...mirrored.indices,
+    ]);
+    expect(changedOut).toBeLessThan(0.15 * changedIn);
+    expect(after.frames).not.toEqual(before.frames);
+
+    // Undo takes both entries back at once, exactly; redo brings both.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    const undone = await observe(page);
+    expect(undone.cursor).toBe(0);
+    expect(undone.force).toEqual(before.force);
+    expect(undone.frames).toEqual(before.frames);
+    await page.keyboard.press('Control+Shift+z');
+    await settle(page);
+    const redone = await observe(page);
+    expect(redone.cursor).toBe(2);
+    expect(redone.force).toEqual(after.force);
+    expect(redone.frames).toEqual(after.frames);
+
+    await page.click('#mirror');
+    expect(await page.evaluate(() => window.__hedgehog!.mirror())).toBe(false);
+    expect(errors).toEqual([]);
+  });
+});
+
 describe('a burst of pointer moves', () => {
   /** 1000 pointer moves dispatched within about one second (17 per frame), then a release. */
   async function burst(from: { x: number; y: number }, dy: number, moves: number) {
@@ -394,6 +472,41 @@ describe('a worker that dies', () => {
     expect((await observe(page)).cursor).toBe(before.cursor + 1);
     await drag(page, start, 0, -30);
     expect((await observe(page)).cursor).toBe(before.cursor + 2);
+    expect(errors).toEqual([]);
+  });
+});
+
+describe('a worker that hangs', () => {
+  it('is stopped by the watchdog and restarted with the design and its history, without a reload', async () => {
+    await selectTool(page, 'scale');
+    const start = await sampleNear(page, 'force', 0.5, 0.4);
+    await drag(page, start, 0, -50);
+    await page.waitForTimeout(600); // the app's copy of the design
+    const before = await observe(page);
+    const history = await page.evaluate(() => window.__hedgehog!.history());
+    const restarts = await page.evaluate(() => window.__hedgehog!.restarts());
+    await page.evaluate(() => {
+      (window as unknown as { __marker: number }).__marker = 7;
+      // The worker spins for ever; the watchdog's limit is shortened for the test.
+      window.__hedgehog!.hangWorker(1500);
+    });
+    // Nothing answers while it hangs: an undo waits, then is given up with the worker.
+    await page.keyboard.press('Control+z');
+    await page.waitForFunction(() => /restarted/.test(window.__hedgehog!.message()), null, {
+      timeout: 30_000,
+    });
+    await settle(page);
+    await screenshot(page, '16-hung-worker-restarted');
+    expect(await page.evaluate(() => (window as unknown as { __marker: number }).__marker)).toBe(7);
+    expect(await page.evaluate(() => window.__hedgehog!.restarts())).toBe(restarts + 1);
+    expect(await page.evaluate(() => window.__hedgehog!.history())).toEqual(history);
+    const after = await observe(page);
+    expect(after.force).toEqual(before.force);
+    expect(after.frames).toEqual(before.frames);
+    // And editing goes on.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    expect((await observe(page)).cursor).toBe(before.cursor - 1);
     expect(errors).toEqual([]);
   });
 });

@@ -9,6 +9,8 @@ import { parseDesignText, parseEdit } from '../design/validate.js';
 import { applyEdit } from '../engine/editing.js';
 import { rows } from '../engine/fields.js';
 import { buildPreset, contactVertices, PRESET_NAMES } from '../engine/preset-library.js';
+import { bodyMesh } from '../engine/body-mesh.js';
+import { motionToGlb } from '../share/gltf-export.js';
 import { simulateDesign } from '../engine/simulation.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
 import { publicAssets, readInput, writeOutput } from './io.js';
@@ -93,11 +95,14 @@ export async function simulateCommand(core: HedgehogCore, argv: string[]): Promi
   const out = stringOption(args, '-o');
   const format = out?.toLowerCase().match(/\.(json|csv|glb)$/)?.[1] ?? (out ? undefined : 'json');
   if (!format) throw new UsageError(`-o ${out}: the output must end in .json, .csv or .glb`);
-  if (format === 'glb')
-    throw new UsageError('-o .glb: glTF export is not available yet; use .json or .csv');
   const trajectory = simulateDesign(core, design, {
     contactVertices: await contactVertices(core, publicAssets, design),
     exact: args.options.has('--exact'),
   });
+  if (format === 'glb') {
+    const mesh = await bodyMesh(core, publicAssets, design);
+    writeOutput(out, motionToGlb(mesh, trajectory, { name: design.name }));
+    return;
+  }
   writeOutput(out, format === 'csv' ? trajectoryToCsv(trajectory) : trajectoryToJson(trajectory));
 }

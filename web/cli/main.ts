@@ -7,14 +7,17 @@ import { MeshError } from '../engine/obj-mesh.js';
 import { UsageError } from './args.js';
 import { benchCommand } from './bench.js';
 import { editCommand, evalCommand, presetCommand, simulateCommand } from './commands.js';
+import { linkCommand } from './link-command.js';
 
 const USAGE = `usage: hedgehog <command> [options]
   preset NAME [-o design.json]          a preset's design (--list lists them)
   eval design.json --dirs dirs.json     c_F and c_T at the directions
   edit design.json --op edit.json [-o out.json]
                                         apply one edit, history appended
-  simulate design.json [-o out.json|out.csv] [--exact]
+  simulate design.json [-o out.json|out.csv|out.glb] [--exact]
                                         the falling motion
+  link design.json [--base URL]         the design's share link
+  link --decode LINK [-o design.json]   the design a share link holds
   bench [--json]                        benchmark figures (targets.md)
 `;
 
@@ -23,6 +26,7 @@ const COMMANDS = {
   eval: evalCommand,
   edit: editCommand,
   simulate: simulateCommand,
+  link: linkCommand,
   bench: benchCommand,
 } as const;
 

@@ -35,6 +35,8 @@ export interface PanelSettings {
   lambda(): number;
   brushRadius: number;
   onBrushRadius(radius: number): void;
+  /** The sample mirroring sample i where the mirror option is on, else −1. */
+  mirrorOf(i: number): number;
 }
 
 export interface PanelOptions {
@@ -90,7 +92,7 @@ export class HedgehogPanel {
     this.view = new View(container, { background: '#1b1e24' });
 
     const camera = this.view.camera;
-    camera.position.set(2.3, 1.7, 3.0).setLength(5.0);
+    camera.position.set(2.3, 1.7, 3.0).setLength(5.6);
     this.view.scene.add(camera);
     const light = new THREE.DirectionalLight(0xffffff, 2.2);
     light.position.set(1, 2, 3);
@@ -342,6 +344,7 @@ export class HedgehogPanel {
     targets.indices.forEach(
       (i, k) => ((this.strokeWeights as Float32Array)[i] = targets.weights[k]),
     );
+    this.addMirrorImages(this.strokeWeights);
     const tool = this.settings.tool();
     const context: StrokeContext = {
       field: this.field,
@@ -444,11 +447,27 @@ export class HedgehogPanel {
     if (this.cursor && this.arrowField && !this.stroke) {
       this.hover = this.footprintAt(this.cursor);
       this.hover.indices.forEach((i, k) => (this.hoverWeights[i] = this.hover.weights[k]));
+      this.addMirrorImages(this.hoverWeights);
     } else if (!this.stroke) {
       this.hover = { indices: [], weights: [] };
     }
     this.placeCircle();
     this.redrawArrows();
+  }
+
+  /** Redraws the highlights (after the mirror option changed). */
+  refresh(): void {
+    this.refreshHover();
+  }
+
+  /** Highlights the mirror images of the highlighted arrows too (the mirror option). */
+  private addMirrorImages(weights: Float32Array): void {
+    const images: [number, number][] = [];
+    weights.forEach((w, i) => {
+      const j = w > 0 ? this.settings.mirrorOf(i) : -1;
+      if (j >= 0 && weights[j] === 0) images.push([j, w]);
+    });
+    for (const [j, w] of images) weights[j] = Math.max(weights[j], w);
   }
 
   private placeCircle(): void {
@@ -475,8 +494,9 @@ export class HedgehogPanel {
     this.view.markDirty();
   }
 
-  frame(): void {
-    this.view.renderIfDirty();
+  /** Draws if needed; true when it drew. */
+  frame(): boolean {
+    return this.view.renderIfDirty();
   }
 }
 

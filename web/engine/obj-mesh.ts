@@ -6,7 +6,8 @@ export class MeshError extends Error {
   override name = 'MeshError';
 }
 
-export function parseObj(text: string): TriangleMesh {
+/** `maxTriangles`: more (after fanning) is refused as soon as it is reached. */
+export function parseObj(text: string, maxTriangles = Infinity): TriangleMesh {
   const vertices: number[] = [];
   const triangles: number[] = [];
   const lines = text.split(/\r?\n/);
@@ -30,6 +31,11 @@ export function parseObj(text: string): TriangleMesh {
       });
       if (ids.length < 3) throw new MeshError(`OBJ line ${n + 1}: a face needs three vertices`);
       for (let k = 1; k + 1 < ids.length; k++) triangles.push(ids[0], ids[k], ids[k + 1]);
+      if (triangles.length > 3 * maxTriangles) {
+        throw new MeshError(
+          `OBJ: more than ${maxTriangles.toLocaleString('en')} triangles: simplify the mesh`,
+        );
+      }
     }
   }
   if (triangles.length === 0) throw new MeshError('OBJ: the file has no faces');

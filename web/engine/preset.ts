@@ -13,7 +13,8 @@ export interface PresetSpec {
   mesh: string;
   material: { kind: 'thin'; arealDensity: number } | { kind: 'solid'; density: number };
   pointMasses?: { mass: number; position: Vec3 }[];
-  rotationalDragScale?: number;
+  /** Multiplies the mesh's c_rot: one factor for all axes, or [sx, sy, sz] per body axis. */
+  rotationalDragScale?: number | Vec3;
   smoothing?: { strength: number; passes: number } | null;
   initial?: Partial<Design['initial']>;
   sim?: Partial<Design['sim']>;
@@ -84,7 +85,8 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
   };
   const force = fit(sampled.force);
   const torque = fit(sampled.torque);
-  const scale = spec.rotationalDragScale ?? 1;
+  const given = spec.rotationalDragScale ?? 1;
+  const scale: Vec3 = typeof given === 'number' ? [given, given, given] : given;
   const defaults = DEFAULTS;
   // Through the validator: the preset file's numbers are checked and normalised (a unit
   // quaternion), so the design reads back exactly as it is written.
@@ -99,7 +101,7 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
     air: {
       density: defaults.air.density,
       wind: [...defaults.air.wind] as Vec3,
-      rotationalDrag: sampled.rotationalDrag.map((c) => c * scale) as Vec3,
+      rotationalDrag: sampled.rotationalDrag.map((c, i) => c * scale[i]) as Vec3,
     },
     gravity: [...defaults.gravity] as Vec3,
     initial: { ...structuredClone(defaults.initial), ...structuredClone(spec.initial ?? {}) },

@@ -2,6 +2,9 @@
 // the centre-of-mass trail, faint ghosts of earlier poses, and a camera that frames or follows.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { Line2 } from 'three/examples/jsm/lines/Line2.js';
+import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
+import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { bodyGeometry } from '../render/body-geometry.js';
 import { View } from '../render/view.js';
 import type { BodyMesh, PackedTrajectory } from '../worker/protocol.js';
@@ -10,8 +13,14 @@ const STRIDE = 23;
 /** Seconds between two ghosts of the body along the fall. */
 const GHOST_INTERVAL = 0.2;
 const MAX_GHOSTS = 60;
-/** Distance from the camera to the body it follows, in body radii (within 0.3 … 30 m). */
-const FOLLOW_RADII = 7;
+/**
+ * The followed body's camera keeps about this many seconds of the fall in view (the ghosts
+ * before and after the body show how it moves), at 7 to 25 body radii (0.3 … 30 m).
+ */
+const FOLLOW_SECONDS = 0.5;
+const FOLLOW_RADII = { min: 7, max: 25 };
+/** Width of the path travelled so far, CSS pixels (a 1-pixel line is lost on a small body). */
+const TRAVELLED_WIDTH = 3;
 
 export class PreviewPanel {
   readonly view: View;
@@ -20,7 +29,7 @@ export class PreviewPanel {
   private readonly controls: OrbitControls;
   private readonly sun: THREE.DirectionalLight;
   private readonly trail: THREE.Line;
-  private readonly travelled: THREE.Line;
+  private readonly travelled: Line2;
   private readonly ghosts = new THREE.Group();
   private readonly ghostMaterial = new THREE.MeshStandardMaterial({
     color: 0x8d6e52,
@@ -89,9 +98,9 @@ export class PreviewPanel {
       new THREE.BufferGeometry(),
       new THREE.LineBasicMaterial({ color: 0x5a6b85, transparent: true, opacity: 0.45 }),
     );
-    this.travelled = new THREE.Line(
-      new THREE.BufferGeometry(),
-      new THREE.LineBasicMaterial({ color: 0xd1401f }),
+    this.travelled = new Line2(
+      new LineGeometry(),
+      new LineMaterial({ color: 0xd1401f, linewidth: TRAVELLED_WIDTH }),
     );
     this.trail.frustumCulled = this.travelled.frustumCulled = false;
     scene.add(this.trail, this.travelled, this.ghosts, this.bodyPivot);
@@ -126,11 +135,13 @@ export class PreviewPanel {
     for (let i = 0; i < n; i++) {
       for (let k = 0; k < 3; k++) points[3 * i + k] = trajectory.frames[i * STRIDE + 1 + k];
     }
-    for (const line of [this.trail, this.travelled]) {
-      line.geometry.dispose();
-      line.geometry = new THREE.BufferGeometry();
-      line.geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
-    }
+    this.trail.geometry.dispose();
+    this.trail.geometry = new THREE.BufferGeometry();
+    this.trail.geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
+    this.travelled.geometry.dispose();
+    this.travelled.geometry = new LineGeometry();
+    // A line needs two points; a fall of one frame is a point.
+    this.travelled.geometry.setPositions(n > 1 ? points : new Float32Array(6));
     this.rebuildGhosts();
     this.frameFall();
     this.showFrame(playheadFrame);
@@ -146,7 +157,7 @@ export class PreviewPanel {
     this.bodyPivot.position.set(f[o + 1], f[o + 2], f[o + 3]);
     this.bodyPivot.quaternion.set(f[o + 4], f[o + 5], f[o + 6], f[o + 7]);
     this.shadowBlob.position.set(f[o + 1], 0.002, f[o + 3]);
-    this.travelled.geometry.setDrawRange(0, i + 1);
+    this.travelled.geometry.instanceCount = i; // segments up to frame i
     if (this.follow) {
       const delta = this.bodyPivot.position.clone().sub(this.controls.target);
       this.controls.target.add(delta);
@@ -172,7 +183,19 @@ export class PreviewPanel {
 
   private followDistance(): number {
     const r = this.geometry?.boundingSphere?.radius ?? 0.05;
-    return Math.max(0.3, Math.min(30, FOLLOW_RADII * r));
+    const t = this.trajectory;
+    let path = 0;
+    for (let i = 1; t && i < t.frameCount; i++) {
+      const a = (i - 1) * STRIDE;
+      const b = i * STRIDE;
+      const f = t.frames;
+      path += Math.hypot(f[b + 1] - f[a + 1], f[b + 2] - f[a + 2], f[b + 3] - f[a + 3]);
+    }
+    const seconds = t && t.frameCount > 1 ? (t.frameCount - 1) / t.fps : 1;
+    const span = (path / seconds) * FOLLOW_SECONDS;
+    const distance = span / (2 * Math.tan((this.view.camera.fov * Math.PI) / 360));
+    const radii = Math.max(FOLLOW_RADII.min * r, Math.min(FOLLOW_RADII.max * r, distance));
+    return Math.max(0.3, Math.min(30, radii));
   }
 
   /** A one-line description of the fall (its length and how it ended). */
@@ -241,7 +264,8 @@ export class PreviewPanel {
     }
   }
 
-  frame(): void {
-    this.view.renderIfDirty();
+  /** Draws if needed; true when it drew. */
+  frame(): boolean {
+    return this.view.renderIfDirty();
   }
 }

@@ -6,6 +6,8 @@ import type { PanelSettings, StrokeSink } from '../editor/hedgehog-panel.js';
 import type { Tool, ToolName } from '../editor/tools.js';
 import { TOOLS, toolNamed } from '../editor/tools.js';
 import { PRESET_NAMES } from '../engine/preset-library.js';
+import type { SymmetryPlane } from '../editor/mirror.js';
+import { findSymmetryPlane, mirrorEntry, mirrorMap, SYMMETRIC_ERROR } from '../editor/mirror.js';
 import { Playback } from '../preview/playback.js';
 import { playbackControls } from '../preview/playback-controls.js';
 import { PreviewPanel } from '../preview/preview-panel.js';
@@ -43,6 +45,16 @@ export class App {
   private backup: { design: Design; cursor: number } | null = null;
   private backupTimer: ReturnType<typeof setTimeout> | undefined;
   restarts = 0;
+  /** Called with every finished state's design copy (autosave), and after a preset loads. */
+  onSaved: ((design: Design, cursor: number) => void) | null = null;
+  onPresetLoaded: ((name: string) => Promise<void>) | null = null;
+  /** The mirror option: each stroke is applied also across the body's symmetry plane. */
+  mirror = false;
+  private symmetry: { plane: SymmetryPlane; map: Int32Array } | null = null;
+  /** ms from the page's time origin to the first frame with both hedgehogs and the preview. */
+  startupMs: number | null = null;
+  private readonly startupDrawn = new Set<string>();
+  private measured = 0;
 
   constructor(private readonly startClient: () => CoreClient) {
     this.client = this.attach(startClient());
@@ -53,6 +65,7 @@ export class App {
       lambda: () => this.lambda,
       brushRadius: Number(brush.value),
       onBrushRadius: (r) => this.setBrushRadius(r),
+      mirrorOf: (i) => (this.mirror && this.symmetry ? this.symmetry.map[i] : -1),
     };
     const sink = (): StrokeSink => ({
       preview: (entry) => this.previewEdit(entry),
@@ -93,6 +106,7 @@ export class App {
         return tool !== undefined;
       },
       brush: (factor) => this.setBrushRadius(this.settings.brushRadius * factor),
+      mirror: () => this.setMirror(!this.mirror),
       playPause: () => this.playback.toggle(),
       escape: () => {
         for (const panel of Object.values(this.panels)) {
@@ -113,6 +127,7 @@ export class App {
       this.playback.time = 0;
       this.playback.playing = true;
       byId<HTMLSelectElement>('preset').value = name;
+      await this.onPresetLoaded?.(name);
     } catch (error) {
       this.messages.error(`Could not load the preset "${name}": ${describeError(error)}`);
       const current = this.backup?.design.body.mesh;
@@ -122,13 +137,23 @@ export class App {
     }
   }
 
-  private open(loaded: Loaded): void {
+  /** Shows the preset a design's mesh names in the preset menu. */
+  showPresetOf(design: Design): void {
+    const mesh = design.body.mesh;
+    if (typeof mesh === 'string' && mesh.startsWith('preset:')) {
+      byId<HTMLSelectElement>('preset').value = mesh.slice('preset:'.length);
+    }
+  }
+
+  /** Shows a design the worker has opened (a preset, a file, a link). */
+  open(loaded: Loaded): void {
     this.loaded = loaded;
     this.presetTitle = loaded.snapshot.name;
     (['force', 'torque'] as const).forEach((field) =>
       this.panels[field].load(loaded.directions, loaded.mesh, loaded.originScale[field]),
     );
     this.preview.setBody(loaded.mesh);
+    this.findSymmetry(loaded);
     this.snapshot = null;
     this.lastCommitted = null;
     this.apply(loaded.snapshot);
@@ -172,7 +197,9 @@ export class App {
       const client = this.client;
       client.getDesign(true).then(
         (copy) => {
-          if (client === this.client) this.backup = copy;
+          if (client !== this.client) return;
+          this.backup = copy;
+          this.onSaved?.(copy.design, copy.cursor);
         },
         () => undefined,
       );
@@ -194,15 +221,56 @@ export class App {
       button.setAttribute('aria-checked', String(n === name));
   }
 
+  /** Turns the mirror option on or off (the button, the I key). */
+  setMirror(on: boolean): void {
+    this.mirror = on && this.symmetry !== null;
+    byId('mirror').setAttribute('aria-pressed', String(this.mirror));
+    for (const panel of Object.values(this.panels)) panel.refresh();
+  }
+
+  /** The body's mirror plane and the mirror image of each sample (none without a mesh). */
+  private findSymmetry(loaded: Loaded): void {
+    const plane = loaded.mesh ? findSymmetryPlane(loaded.mesh.vertices) : null;
+    this.symmetry = plane ? { plane, map: mirrorMap(loaded.directions, plane.normal) } : null;
+    const button = byId<HTMLButtonElement>('mirror');
+    button.disabled = plane === null;
+    const how =
+      plane === null
+        ? 'this design has no mesh to find a symmetry plane in'
+        : plane.error <= SYMMETRIC_ERROR
+          ? `the body's symmetry plane ${plane.name}`
+          : `the plane ${plane.name}, where the body is nearly symmetric (${(100 * plane.error).toFixed(1)}% off)`;
+    button.title = `Mirror (I): apply each edit also across ${how}`;
+    this.setMirror(this.mirror);
+  }
+
+  symmetryView(): { normal: number[]; error: number; name: string; map: number[] } | null {
+    const s = this.symmetry;
+    return s && { ...s.plane, normal: [...s.plane.normal], map: Array.from(s.map) };
+  }
+
+  /** The mirrored copy of a stroke's entry, where the mirror option is on. */
+  private mirroredOf(entry: HistoryEntry): HistoryEntry | undefined {
+    if (!this.mirror || !this.symmetry) return undefined;
+    return mirrorEntry(entry, this.symmetry.plane.normal, this.symmetry.map) ?? undefined;
+  }
+
   private previewEdit(entry: HistoryEntry): void {
-    this.client.preview(entry).then(
-      (snapshot) => snapshot && this.apply(snapshot),
+    const sent = performance.now();
+    this.client.preview(entry, this.mirroredOf(entry)).then(
+      (snapshot) => {
+        if (!snapshot) return;
+        this.apply(snapshot);
+        // Pointer event to new arrows and fall applied on the main thread (the benchmark's).
+        if (++this.measured % 1000 === 0) performance.clearMeasures('hedgehog:edit-roundtrip');
+        performance.measure('hedgehog:edit-roundtrip', { start: sent, end: performance.now() });
+      },
       (error: unknown) => this.messages.error(`Edit refused: ${describeError(error)}`),
     );
   }
 
   commitEdit(entry: HistoryEntry): void {
-    this.client.commit(entry).then(
+    this.client.commit(entry, this.mirroredOf(entry)).then(
       (snapshot) => {
         this.lastCommitted = entry;
         this.apply(snapshot);
@@ -310,6 +378,7 @@ export class App {
       this.lambda = lambdaOf(Number(lambda.value));
       this.setParams({ lambda: this.lambda });
     });
+    byId('mirror').addEventListener('click', () => this.setMirror(!this.mirror));
     byId('undo').addEventListener('click', () => this.undo());
     byId('redo').addEventListener('click', () => this.redo());
     const help = byId('help');
@@ -333,9 +402,18 @@ export class App {
     const seconds = this.lastFrameTime ? Math.min(0.1, (time - this.lastFrameTime) / 1000) : 0;
     this.lastFrameTime = time;
     this.playback.advance(seconds);
-    this.panels.force.frame();
-    this.panels.torque.frame();
-    this.preview.frame();
+    const drew = {
+      force: this.panels.force.frame(),
+      torque: this.panels.torque.frame(),
+      preview: this.preview.frame(),
+    };
+    if (this.startupMs === null && this.snapshot) {
+      for (const [view, did] of Object.entries(drew)) if (did) this.startupDrawn.add(view);
+      if (this.startupDrawn.size === 3) {
+        this.startupMs = performance.now();
+        performance.mark('hedgehog:first-frame');
+      }
+    }
     requestAnimationFrame((t) => this.animate(t));
   }
 }

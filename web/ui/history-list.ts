@@ -1,6 +1,7 @@
 // The history list: the origin and every edit, the current state marked, undone edits
 // greyed; a click jumps to that state.
 import type { HistoryEntry } from '../design/types.js';
+import { stepBoundaries } from '../design/history-steps.js';
 import type { HistoryView } from '../worker/protocol.js';
 
 export function describeEntry(entry: HistoryEntry): string {
@@ -37,7 +38,7 @@ export class HistoryList {
           : 'Click to go back to this state';
       const n = document.createElement('span');
       n.className = 'n';
-      n.textContent = String(index);
+      n.textContent = String(items.length);
       const label = document.createElement('span');
       label.textContent = text;
       li.append(n, label);
@@ -47,7 +48,14 @@ export class HistoryList {
       items.push(li);
     };
     item(0, `${presetTitle} (origin)`);
-    history.entries.forEach((e, i) => item(i + 1, describeEntry(e)));
+    // One item per undo step: a mirrored stroke's two entries are one line.
+    const bounds = stepBoundaries(history.entries);
+    for (let s = 1; s < bounds.length; s++) {
+      const first = history.entries[bounds[s - 1]];
+      const rest = history.entries.slice(bounds[s - 1] + 1, bounds[s]);
+      const more = rest.reduce((n, e) => n + e.indices.length, 0);
+      item(bounds[s], describeEntry(first) + (rest.length ? ` · mirrored (+${more})` : ''));
+    }
     this.list.replaceChildren(...items);
     this.list.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
   }

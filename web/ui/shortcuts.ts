@@ -5,6 +5,7 @@ export interface ShortcutActions {
   tool(key: string): boolean;
   brush(factor: number): void;
   playPause(): void;
+  mirror(): void;
   escape(): void;
   help(): void;
 }
@@ -16,6 +17,7 @@ export const HELP: [string, string][] = [
   ['drag outside / right drag', 'orbit the camera; middle drag or alt + wheel zooms'],
   ['wheel, [ and ]', 'brush radius'],
   ['S R D M X', 'tools: scale, rotate, direction, smooth, reset'],
+  ['I', 'mirror: apply edits also across the body’s symmetry plane (on / off)'],
   ['Ctrl/⌘ + Z', 'undo'],
   ['Ctrl/⌘ + Shift + Z, Ctrl + Y', 'redo'],
   ['Space', 'play / pause the fall'],
@@ -43,6 +45,7 @@ export function installShortcuts(actions: ShortcutActions): void {
     else if (e.key === ' ') actions.playPause();
     else if (e.key === 'Escape') actions.escape();
     else if (e.key === '?') actions.help();
+    else if (key === 'i') actions.mirror();
     else handled = actions.tool(key);
     if (handled) e.preventDefault();
   });

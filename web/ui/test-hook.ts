@@ -26,6 +26,16 @@ export interface TestHook {
   /** Stops the worker as a crash would; the app restarts it. */
   killWorker(): void;
   restarts(): number;
+  /** Makes the worker spin for ever (a hang); with `timeoutMs`, the watchdog's limit first. */
+  hangWorker(timeoutMs?: number): void;
+  /** The mirror option, the body's mirror plane and the mirror image of every sample. */
+  mirror(): boolean;
+  setMirror(on: boolean): void;
+  symmetry(): { normal: number[]; error: number; name: string; map: number[] } | null;
+  /** ms of each stroke preview from the pointer event to its arrows and fall applied. */
+  roundTrips(): number[];
+  /** ms from the page's time origin to the first frame with every view drawn (null: not yet). */
+  startupMs(): number | null;
   /** Commits an edit as a finished stroke would (to check how a refused edit is shown). */
   commit(entry: unknown): void;
 }
@@ -67,6 +77,16 @@ export function installTestHook(app: App): TestHook {
     commit: (entry) => app.commitEdit(entry as HistoryEntry),
     killWorker: () => app.client.kill('killed by a test'),
     restarts: () => app.restarts,
+    hangWorker: (timeoutMs) => {
+      if (timeoutMs !== undefined) app.client.hangTimeoutMs = timeoutMs;
+      app.client.call('hang', {}).catch(() => undefined);
+    },
+    mirror: () => app.mirror,
+    setMirror: (on) => app.setMirror(on),
+    symmetry: () => app.symmetryView(),
+    roundTrips: () =>
+      performance.getEntriesByName('hedgehog:edit-roundtrip').map((e) => e.duration),
+    startupMs: () => app.startupMs,
   };
   window.__hedgehog = hook;
   return hook;

@@ -27,10 +27,18 @@ interface Pending {
   resolve: (value: unknown) => void;
   reject: (error: Error) => void;
   sent: number;
+  type: CallType;
 }
 
-/** A request unanswered for this long means the worker hangs. */
-const HANG_TIMEOUT_MS = 20_000;
+/**
+ * A request unanswered for this long means the worker hangs. The slowest ordinary answers
+ * (a change of λ, a new fit factor, about 150 ms; a 120 s fall, tens of ms) are far below it,
+ * and a user waiting on a frozen view should not wait longer.
+ */
+export const HANG_TIMEOUT_MS = 5_000;
+/** Opening a design replays its history (a new λ per entry costs a new fit factor each). */
+const LONG_CALLS: ReadonlySet<CallType> = new Set(['loadPreset', 'openDesign']);
+const LONG_CALL_TIMEOUT_MS = 30_000;
 
 type ArgsOf<K extends CallType> = Calls[K]['args'];
 
@@ -42,9 +50,12 @@ export class CoreClient {
   private readonly watchdog: ReturnType<typeof setInterval>;
   /** Called once when the worker crashed, hung or was stopped; pending requests are rejected. */
   onFailure: ((error: WorkerError) => void) | null = null;
+  /** The watchdog's limit for ordinary requests, ms (tests shorten it). */
+  hangTimeoutMs = HANG_TIMEOUT_MS;
   private previewInFlight = false;
   private queuedPreview: {
     entry: HistoryEntry;
+    mirror: HistoryEntry | undefined;
     resolve: (s: Snapshot | null) => void;
     reject: (e: Error) => void;
   } | null = null;
@@ -75,12 +86,15 @@ export class CoreClient {
     this.watchdog = setInterval(() => {
       const now = performance.now();
       for (const p of this.pending.values()) {
-        if (now - p.sent > HANG_TIMEOUT_MS) {
+        const limit = LONG_CALLS.has(p.type)
+          ? Math.max(LONG_CALL_TIMEOUT_MS, this.hangTimeoutMs)
+          : this.hangTimeoutMs;
+        if (now - p.sent > limit) {
           this.fail(new WorkerError('the core worker stopped answering', 'WorkerHang'));
           return;
         }
       }
-    }, 1000);
+    }, 250);
   }
 
   get alive(): boolean {
@@ -134,6 +148,7 @@ export class CoreClient {
         resolve: resolve as (v: unknown) => void,
         reject,
         sent: performance.now(),
+        type,
       });
       this.ready.then(
         () => this.worker.postMessage(request),
@@ -151,23 +166,27 @@ export class CoreClient {
 
   /**
    * The stroke so far, applied to the stroke's starting state and not committed. Resolves
-   * with null where a later preview replaced this one before it was sent.
+   * with null where a later preview replaced this one before it was sent. `mirror`: the
+   * stroke's mirrored copy (the mirror option), applied after it.
    */
-  preview(entry: HistoryEntry): Promise<Snapshot | null> {
+  preview(entry: HistoryEntry, mirror?: HistoryEntry): Promise<Snapshot | null> {
     return new Promise((resolve, reject) => {
       if (this.previewInFlight) {
         this.queuedPreview?.resolve(null);
-        this.queuedPreview = { entry, resolve, reject };
+        this.queuedPreview = { entry, mirror, resolve, reject };
         return;
       }
-      this.sendPreview(entry, resolve, reject);
+      this.sendPreview(entry, mirror, resolve, reject);
     });
   }
 
-  /** Ends a stroke: the entry becomes one history entry. Queued previews are dropped. */
-  commit(entry: HistoryEntry): Promise<Snapshot> {
+  /**
+   * Ends a stroke: the entry becomes one history entry (with `mirror`, two entries and one
+   * undo step). Queued previews are dropped.
+   */
+  commit(entry: HistoryEntry, mirror?: HistoryEntry): Promise<Snapshot> {
     this.dropQueuedPreview();
-    return this.call('applyEdit', { entry, preview: false });
+    return this.call('applyEdit', { entry, mirror, preview: false });
   }
 
   /** Gives a stroke up: the state at the history's cursor again. */
@@ -202,17 +221,18 @@ export class CoreClient {
 
   private sendPreview(
     entry: HistoryEntry,
+    mirror: HistoryEntry | undefined,
     resolve: (s: Snapshot | null) => void,
     reject: (e: Error) => void,
   ): void {
     this.previewInFlight = true;
-    this.call('applyEdit', { entry, preview: true })
+    this.call('applyEdit', { entry, mirror, preview: true })
       .then(resolve, reject)
       .finally(() => {
         this.previewInFlight = false;
         const next = this.queuedPreview;
         this.queuedPreview = null;
-        if (next) this.sendPreview(next.entry, next.resolve, next.reject);
+        if (next) this.sendPreview(next.entry, next.mirror, next.resolve, next.reject);
       });
   }
 

@@ -27,7 +27,7 @@ type Handler<K extends CallType> = (
 
 const handlers: { [K in CallType]: Handler<K> } = {
   loadPreset: (s, r) => s.loadPreset(r.name),
-  applyEdit: (s, r) => s.applyEdit(r.entry, r.preview),
+  applyEdit: (s, r) => s.applyEdit(r.entry, r.preview, r.mirror),
   cancelPreview: (s) => s.cancelPreview(),
   undo: (s) => s.undo(),
   redo: (s) => s.redo(),
@@ -35,6 +35,11 @@ const handlers: { [K in CallType]: Handler<K> } = {
   setParams: (s, r) => s.setParams(r.params),
   getDesign: (s, r) => s.getDesign(r.withRedo),
   openDesign: (s, r) => s.openDesign(r.design, r.cursor),
+  hang: () => {
+    for (;;) {
+      // A hung core, as the watchdog's test needs it: no answer, no message handled.
+    }
+  },
 };
 
 const session = start();

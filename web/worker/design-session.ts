@@ -9,6 +9,7 @@ import { loadPresetMesh, loadPresetSpec } from '../engine/preset-library.js';
 import { presetBody, presetDesign } from '../engine/preset.js';
 import { simulationParams } from '../engine/simulation.js';
 import { InputError } from '../design/errors.js';
+import { freshGroup, GROUP_KEY, stepAfter, stepBefore } from '../design/history-steps.js';
 import type { Design, HistoryEntry, Vec3 } from '../design/types.js';
 import { parseDesign, parseEdit } from '../design/validate.js';
 import { eulerDegreesFromQuaternion, quaternionFromEulerDegrees } from './orientation.js';
@@ -92,26 +93,39 @@ export class DesignSession {
   }
 
   /**
-   * One edit from the cursor's state. A preview is not kept: the next preview or the commit
-   * starts from the same state again, so a stroke is one entry however many moves it had.
+   * One edit from the cursor's state (and, with the mirror option, its mirrored copy: the two
+   * entries share a fresh `group` and are one undo step). A preview is not kept: the next
+   * preview or the commit starts from the same state again, so a stroke is one step however
+   * many moves it had.
    */
-  applyEdit(input: HistoryEntry, preview: boolean): Snapshot {
+  applyEdit(input: HistoryEntry, preview: boolean, mirror?: HistoryEntry): Snapshot {
     const design = this.current();
-    const entry = parseEdit(input, design.samples);
-    if (entry.indices.length === 0) throw new InputError('edit.indices: the selection is empty');
-    entry.lambda ??= design.lambda;
-    const before = this.stateAt(this.cursor);
-    const fields: DesignFields = {
-      ...before,
-      [entry.field]: applyEntry(this.core, design, before, entry),
-    };
+    const entries = [input, ...(mirror ? [mirror] : [])].map((e) => {
+      const entry = parseEdit(e, design.samples);
+      if (entry.indices.length === 0) throw new InputError('edit.indices: the selection is empty');
+      entry.lambda ??= design.lambda;
+      delete entry[GROUP_KEY];
+      return entry;
+    });
+    if (entries.length > 1) {
+      const group = freshGroup(this.entries.slice(0, this.cursor));
+      for (const entry of entries) entry[GROUP_KEY] = group;
+    }
+    let fields = this.stateAt(this.cursor);
+    const steps: DesignFields[] = [];
+    for (const entry of entries) {
+      fields = { ...fields, [entry.field]: applyEntry(this.core, design, fields, entry) };
+      steps.push(fields);
+    }
     if (preview) return this.snapshot(true, fields);
     this.entries.splice(this.cursor);
     this.states.splice(this.cursor + 1);
     this.falls.splice(this.cursor + 1);
-    this.entries.push(entry);
-    this.cursor += 1;
-    this.states[this.cursor] = fields;
+    entries.forEach((entry, k) => {
+      this.entries.push(entry);
+      this.cursor += 1;
+      this.states[this.cursor] = steps[k];
+    });
     this.thinCache();
     return this.snapshot(false);
   }
@@ -121,12 +135,13 @@ export class DesignSession {
     return this.snapshot(false);
   }
 
+  /** One step back: an entry, or the whole group of a mirrored stroke. */
   undo(): Snapshot {
-    return this.jumpTo(Math.max(0, this.cursor - 1));
+    return this.jumpTo(stepBefore(this.entries, this.cursor));
   }
 
   redo(): Snapshot {
-    return this.jumpTo(Math.min(this.entries.length, this.cursor + 1));
+    return this.jumpTo(stepAfter(this.entries, this.cursor));
   }
 
   /** Moves the cursor to `index` entries applied (0: the origin), keeping every entry. */

@@ -69,7 +69,11 @@ export interface Loaded {
 /** Each call: its arguments and its result. */
 export interface Calls {
   loadPreset: { args: { name: string }; result: Loaded };
-  applyEdit: { args: { entry: HistoryEntry; preview: boolean }; result: Snapshot };
+  /** `mirror`: the entry's mirrored copy, committed with it as one undo step. */
+  applyEdit: {
+    args: { entry: HistoryEntry; mirror?: HistoryEntry; preview: boolean };
+    result: Snapshot;
+  };
   cancelPreview: { args: Record<string, never>; result: Snapshot };
   undo: { args: Record<string, never>; result: Snapshot };
   redo: { args: Record<string, never>; result: Snapshot };
@@ -79,6 +83,8 @@ export interface Calls {
   getDesign: { args: { withRedo?: boolean }; result: { design: Design; cursor: number } };
   /** Opens a design (a restart restores the last one): history replayed, cursor set. */
   openDesign: { args: { design: Design; cursor?: number }; result: Loaded };
+  /** For the tests of the watchdog: the worker spins for ever and answers nothing more. */
+  hang: { args: Record<string, never>; result: null };
 }
 
 export type CallType = keyof Calls;

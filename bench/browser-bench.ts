@@ -1,0 +1,155 @@
+// `npm run bench`: the Node figures of `hedgehog bench --json` and the browser ones of
+// targets.md (edit_roundtrip_ms, startup_ms), measured in headless Chromium against the
+// production build served on 127.0.0.1, printed as one JSON object. Times are not asserted.
+import { execFile } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import type { Browser, Page } from 'playwright-core';
+import { buildAndServe, CHROMIUM_FLAGS, launchChromium, ROOT } from '../tests/browser/harness.js';
+
+const STARTUP_LOADS = 9;
+const EDIT_WARMUP = 5;
+const EDIT_RUNS = 30;
+
+function median(values: number[]): number {
+  const s = [...values].sort((a, b) => a - b);
+  const mid = s.length >> 1;
+  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
+}
+
+const round = (x: number) => Number(x.toPrecision(4));
+
+async function nodeFigures(): Promise<Record<string, unknown>> {
+  const { stdout } = await promisify(execFile)(
+    process.execPath,
+    [join(ROOT, 'bin', 'hedgehog.js'), 'bench', '--json'],
+    { maxBuffer: 1 << 20 },
+  );
+  return JSON.parse(stdout) as Record<string, unknown>;
+}
+
+async function openLeaf(browser: Browser, url: string): Promise<Page> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(`${url}?preset=leaf`);
+  await page.waitForFunction(() => window.__hedgehog?.startupMs() != null, null, {
+    timeout: 60_000,
+  });
+  return page;
+}
+
+/** Page load (the navigation's time origin) to the first frame with every view drawn. */
+async function startupMs(
+  browser: Browser,
+  url: string,
+): Promise<{ median: number; runs: number[] }> {
+  const runs: number[] = [];
+  for (let i = 0; i <= STARTUP_LOADS; i++) {
+    const page = await openLeaf(browser, url); // a fresh context: nothing cached
+    const ms = (await page.evaluate(() => window.__hedgehog!.startupMs())) as number;
+    if (i > 0) runs.push(ms); // the first load warms the server and Chromium's disk state
+    await page.context().close();
+  }
+  return { median: median(runs), runs };
+}
+
+/**
+ * One stroke of the scale tool on the force hedgehog, pointer moves one at a time, each
+ * waiting for its answer: the app measures each from the pointer event to the new arrows
+ * and fall applied on the main thread (performance.measure 'hedgehog:edit-roundtrip').
+ */
+async function editRoundtripMs(page: Page, playing: boolean): Promise<number[]> {
+  return page.evaluate(
+    async ([warmup, runs, playing]) => {
+      const hook = window.__hedgehog!;
+      if (!playing) hook.pause();
+      const view = document.getElementById('force-view')!;
+      const rect = view.getBoundingClientRect();
+      let best = { i: -1, d: Infinity, x: 0, y: 0 };
+      const cx = rect.left + rect.width / 2;
+      const cy = rect.top + rect.height * 0.4;
+      for (let i = 0; i < 500; i++) {
+        const s = hook.screenOf('force', i);
+        const d = Math.hypot(s.x - cx, s.y - cy);
+        if (s.front && d < best.d) best = { i, d, x: s.x, y: s.y };
+      }
+      const event = (type: string, y: number, buttons: number) =>
+        new PointerEvent(type, {
+          bubbles: true,
+          cancelable: true,
+          pointerId: 1,
+          pointerType: 'mouse',
+          isPrimary: true,
+          button: 0,
+          buttons,
+          clientX: best.x,
+          clientY: y,
+        });
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      const answered = async (count: number) => {
+        while (hook.roundTrips().length < count) await new Promise((r) => setTimeout(r, 0));
+      };
+      performance.clearMeasures('hedgehog:edit-roundtrip');
+      view.dispatchEvent(event('pointerdown', best.y, 1));
+      for (let k = 1; k <= (warmup as number) + (runs as number); k++) {
+        await frame(); // moves come with frames, as a real drag's do
+        view.dispatchEvent(event('pointermove', best.y - 2 * k, 1));
+        await answered(k);
+      }
+      view.dispatchEvent(
+        event('pointerup', best.y - 2 * ((warmup as number) + (runs as number)), 0),
+      );
+      const all = hook.roundTrips();
+      await new Promise((r) => setTimeout(r, 300));
+      return all.slice(warmup as number);
+    },
+    [EDIT_WARMUP, EDIT_RUNS, playing] as const,
+  );
+}
+
+async function browserFigures(): Promise<Record<string, unknown>> {
+  const { server, url } = await buildAndServe();
+  const browser = await launchChromium();
+  try {
+    const startup = await startupMs(browser, url);
+    const page = await openLeaf(browser, url);
+    await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+    const paused = await editRoundtripMs(page, false);
+    await page.keyboard.press('Control+z');
+    await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+    const playing = await editRoundtripMs(page, true);
+    const machine = await page.evaluate(() => ({
+      cores: navigator.hardwareConcurrency,
+      userAgent: navigator.userAgent,
+    }));
+    return {
+      edit_roundtrip_ms: round(median(paused)),
+      edit_roundtrip_p90_ms: round(
+        [...paused].sort((a, b) => a - b)[Math.floor(0.9 * paused.length)],
+      ),
+      edit_roundtrip_playing_ms: round(median(playing)),
+      startup_ms: round(startup.median),
+      startup_runs_ms: startup.runs.map(round),
+      browser: {
+        runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
+        chromium: await browser.version(),
+        flags: CHROMIUM_FLAGS.join(' '),
+        viewport: '1280x720',
+        ...machine,
+      },
+    };
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+}
+
+export async function main(): Promise<void> {
+  const figures = await nodeFigures();
+  const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+  const browser = existsSync(chromium)
+    ? await browserFigures()
+    : { browser: 'skipped: chromium not found' };
+  process.stdout.write(JSON.stringify({ ...figures, ...browser }, null, 2) + '\n');
+}

@@ -1,0 +1,287 @@
+// Share links without the core: a pinned version-1 link keeps opening to the same design, the
+// codec round-trips every key, and broken or hostile links (10 000 random mutations, hand-made
+// ones) always give a message: nothing thrown, no decode slower than 100 ms.
+import { describe, expect, it } from 'vitest';
+
+import type { Design, HistoryEntry } from '../../web/design/types.js';
+import { parseDesign } from '../../web/design/validate.js';
+import {
+  decodeLink,
+  encodeLink,
+  linkFromFragment,
+  linkUrl,
+  originFingerprint,
+} from '../../web/share/link.js';
+import { toBase64Url } from '../../web/share/base64url.js';
+import { deflateSync } from 'fflate';
+
+/** A small design (degree 1, 12 samples) with an explicit origin and three edits. */
+function smallDesign(): Design {
+  const rows = (s: number) => [0, 1, 2, 3].map((k) => [s * (k + 1), 0 - s * k, 0.25 * s]);
+  return parseDesign({
+    name: 'golden leaf',
+    degree: 1,
+    samples: 12,
+    lambda: 0.5,
+    body: {
+      mass: 0.003,
+      inertia: [
+        [2e-6, 0, 0],
+        [0, 3e-6, 0],
+        [0, 0, 2e-6],
+      ],
+      mesh: null,
+    },
+    air: { density: 1.2, wind: [0.5, 0, 0], rotationalDrag: [1e-7, 2e-7, 1e-7] },
+    initial: { position: [0, 3, 0], orientation: [0, 0, 0, 1] },
+    sim: { duration: 5, dt: 0.001, fps: 60, ground: 0 },
+    force: { coefficients: rows(0.001) },
+    torque: { coefficients: rows(0.0001) },
+    origin: { force: rows(0.001), torque: rows(0.0001) },
+    history: [
+      { field: 'force', op: 'scale', indices: [1, 4, 7], weights: [1, 0.8765, 0.25], factor: 1.6 },
+      { field: 'torque', op: 'rotate', indices: [0, 2], axis: [0, 0, 1], angle: 0.7, lambda: 2 },
+      { field: 'force', op: 'set', indices: [11, 3], weights: [0.1 + 0.2, 1], vector: [1, 2, 3] },
+      { field: 'force', op: 'reset', indices: [5], note: 'an unknown key is kept' },
+    ],
+    comment: { kept: [1, 'two'] },
+  });
+}
+
+/**
+ * Version 1 pinned: this exact text must keep opening to smallDesign() in every later
+ * Hedgehog. (If the compressor changes, encode may give other bytes; decode must not change.)
+ */
+const GOLDEN =
+  'h1.dVNdb6MwEPwrkZ9NZKD5OJ7vN9wL4sEFh1gxNmdDclWU_36zxjRt1SYS2LvrmdlZc2edCrq3rLqzk_ODnFjFzqr' +
+  'r1dn1WcpxdlU-aIeqnDMrB4Wi3plO2Y1R8oSCTvVeIYx8kMNoVMC64MzI4bWTrBLbHWevrnsjokEGpMVWiJIzbZWfN' +
+  'ErqmiL4FVxw0fAazyVQrts1UDQNZ4MKZ1bZ2ZgHZ1J7QoaioCeQ5FuQ37TtgEvcEZF5N8kJfUjz28seqVxlB17Qg1Y' +
+  'NgHovrxEBfNmv7TGPB7XV0GiIYnRgiF6gIipjzmtlF-QYpX-O-FUZ165giwJp-9lI_-drBsxBD7GF2SckONZhHNQzb' +
+  'D2N8GwvSKGbqS-BMxhZC9fvWE7O_53TGoJ6vc6UChZv0cviYLEjP7EqeJYSn8LlEsYgPoVfljCaTmE0tNKm6b1TPE-' +
+  'tJCvLh0wZp_n8Jd6V-ENlov7mxHsledi6YcAoqPOLGvGu4dx0c6x5IHvWAXLJ9BrOaGXgYnIIno3YhFYa2pxki0q6R' +
+  'vsHB0bJSyjJiYkfD_sdL3YC44wBJJ5oyY4EF-8b7dbPAJdS_tMYZBw73RFcCDBiyAcQCU43-0dxaoqf4iINqgqoInk' +
+  '5z47RqK_uvIDiZzyvFkTroLGCks1sL9bd7Oai3jY64AULQQBvm8d_';
+
+const withoutCoefficients = (d: Design) => ({
+  ...d,
+  force: { ...d.force, coefficients: null },
+  torque: { ...d.torque, coefficients: null },
+});
+
+describe('a version-1 link', () => {
+  it('is the pinned text for the small design', () => {
+    expect(encodeLink(smallDesign())).toBe(GOLDEN);
+  });
+
+  it('the pinned text opens to the small design and its whole history', () => {
+    const result = decodeLink(GOLDEN);
+    if (!result.ok) throw new Error(result.message);
+    const design = smallDesign();
+    expect(result.content.presetOrigin).toBeNull();
+    expect(result.content.cursor).toBe(4);
+    expect(withoutCoefficients(result.content.design)).toEqual(withoutCoefficients(design));
+    expect(result.content.design.history).toEqual(design.history);
+    expect(result.content.design.origin).toEqual(design.origin);
+  });
+
+  it('opens from a whole URL, a fragment or the bare text', () => {
+    const link = encodeLink(smallDesign(), { cursor: 2 });
+    const url = linkUrl('https://example.org/app/?x=1#old', link);
+    expect(url).toBe(`https://example.org/app/?x=1#d=${link}`);
+    expect(linkFromFragment(new URL(url).hash)).toBe(link);
+    for (const text of [url, `#d=${link}`, `d=${link}`, link, ` ${link}\n`]) {
+      const result = decodeLink(text);
+      expect(result.ok && result.content.cursor).toBe(2);
+    }
+  });
+
+  it('weights that are not multiples of 1e-4 come back exactly', () => {
+    const result = decodeLink(encodeLink(smallDesign()));
+    expect(result.ok && result.content.design.history[2].weights).toEqual([0.1 + 0.2, 1]);
+  });
+});
+
+/** A design as the editor makes it: preset origin named by fingerprint, 50 brush strokes. */
+function presetLink(): string {
+  let seed = 12345;
+  const next = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296;
+  const history: HistoryEntry[] = Array.from({ length: 50 }, (_, n) => {
+    const first = Math.floor(next() * 480);
+    const indices = Array.from({ length: 14 }, (_, i) => first + i);
+    return {
+      field: n % 3 ? 'force' : 'torque',
+      op: 'scale',
+      indices,
+      weights: indices.map(() => Math.round(next() * 1e4) / 1e4 || 1),
+      lambda: 1,
+      factor: Math.round(next() * 2e6) / 1e6 + 0.1,
+    };
+  });
+  const zeros = Array.from({ length: 961 }, () => [0, 0, 0]);
+  const design = parseDesign({
+    name: 'leaf',
+    body: { mesh: 'preset:leaf' },
+    origin: { force: zeros, torque: zeros },
+    history,
+  });
+  return encodeLink(design, {
+    presetOrigin: { name: 'leaf', fingerprint: originFingerprint(design.origin) },
+  });
+}
+
+/** A link of an arbitrary payload (to build hostile links the encoder would never make). */
+function rawLink(payload: string): string {
+  return 'h1.' + toBase64Url(deflateSync(new TextEncoder().encode(payload)));
+}
+
+function expectRefused(text: unknown, pattern?: RegExp): string {
+  const result = decodeLink(text);
+  expect(result.ok).toBe(false);
+  const message = result.ok ? '' : result.message;
+  expect(message).toMatch(/^This link cannot be opened: /);
+  if (pattern) expect(message).toMatch(pattern);
+  return message;
+}
+
+describe('a bad link gives a message and no design', () => {
+  const good = encodeLink(smallDesign());
+  const payload = (design: Record<string, unknown>, history: unknown[] = []) =>
+    JSON.stringify({ design, history });
+
+  it('refuses an unknown version, other prefixes and non-text', () => {
+    expectRefused(good.replace(/^h1\./, 'h2.'), /version 2/);
+    expectRefused('pako:' + good.slice(3), /not a Hedgehog design link/);
+    expectRefused('', /not a Hedgehog/);
+    expectRefused(42, /text of a link/);
+    expectRefused(null);
+    expectRefused('https://example.org/#x=1', /holds no design/);
+  });
+
+  it('refuses truncated, padded and non-base64url text', () => {
+    expectRefused(good.slice(0, good.length - 7), /cut short|corrupt/);
+    expectRefused(good.slice(0, 5));
+    expectRefused('h1.', /corrupt/);
+    expectRefused(good + '=', /corrupt/);
+    expectRefused(good.slice(0, 10) + '+/' + good.slice(12), /corrupt/);
+  });
+
+  it('refuses huge lengths before any work, and compression bombs', () => {
+    const long = 'h1.' + 'A'.repeat(3 * 1024 * 1024);
+    const t = performance.now();
+    expectRefused(long, /too long/);
+    const bomb = rawLink('{"design":{"name":"' + 'a'.repeat(20 * 1024 * 1024) + '"}}');
+    expect(bomb.length).toBeLessThan(100_000);
+    expectRefused(bomb, /unpacks to more than/);
+    expect(performance.now() - t).toBeLessThan(2000);
+    expectRefused(rawLink(payload({ name: 'x'.repeat(20_000) })), /at most 10000/);
+    expectRefused(rawLink(payload({ degree: 1e9 })), /degree/);
+    expectRefused(rawLink(payload({ samples: 1e12 })), /samples/);
+    expectRefused(
+      rawLink(
+        JSON.stringify({ design: {}, history: [[{ field: 'force', op: 'reset' }, [1e300]]] }),
+      ),
+      /integer|range/,
+    );
+  });
+
+  it('refuses NaN and infinities', () => {
+    expectRefused(rawLink('{"design":{"lambda":NaN},"history":[]}'), /not valid JSON/);
+    expectRefused(rawLink('{"design":{"lambda":1e999},"history":[]}'), /lambda: not a finite/);
+    expectRefused(rawLink(payload({ body: { mass: -1 } })), /body.mass/);
+  });
+
+  it('refuses deep nesting', () => {
+    const deep = '['.repeat(5000) + ']'.repeat(5000);
+    expectRefused(rawLink(`{"design":{"x":${deep}},"history":[]}`), /nested/);
+  });
+
+  it('refuses script and markup in strings, and meshes that are URLs', () => {
+    expectRefused(rawLink(payload({ name: '<script>alert(1)</script>' })), /markup/);
+    expectRefused(rawLink(payload({ name: '<img src=x onerror=alert(1)>' })), /markup/);
+    expectRefused(rawLink(payload({ extra: { '<b>': 1 } })), /markup/);
+    expectRefused(rawLink(payload({ name: 'line\nbreak' })), /control/);
+    expectRefused(rawLink(payload({ body: { mesh: 'javascript:alert(1)' } })), /mesh/);
+    expectRefused(rawLink(payload({ body: { mesh: 'https://evil.example/x.obj' } })), /mesh/);
+    expectRefused(rawLink(payload({ body: { mesh: 'preset:nothing' } })), /unknown preset/);
+    expect(() => encodeLink({ ...smallDesign(), name: '<b>bold</b>' })).toThrow(/markup/);
+  });
+
+  it('refuses payloads of the wrong shape', () => {
+    expectRefused(rawLink('[]'), /no design object/);
+    expectRefused(rawLink('{"design":{},"history":[],"eval":"alert(1)"}'), /unknown key/);
+    expectRefused(rawLink('{"design":{},"history":{}}'), /history/);
+    expectRefused(rawLink('{"design":{},"history":[[{}]]}'), /history\[0\]/);
+    expectRefused(
+      rawLink('{"design":{},"history":[],"originPreset":{"name":"leaf","fingerprint":"x"}}'),
+      /originPreset/,
+    );
+    expectRefused(rawLink('{"design":{"force":{"coefficients":[]}},"history":[]}'), /coefficients/);
+    expectRefused(rawLink('{"design":{},"history":[],"cursor":3}'), /cursor/);
+    // A `__proto__` key is plain data (kept as an unknown key), never a prototype.
+    decodeLink(rawLink('{"design":{"__proto__":{"polluted":1}},"history":[]}'));
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+  });
+});
+
+describe('10 000 mutated links', () => {
+  it('never throw, never take 100 ms, and always end in a design or a message', () => {
+    const sources = [encodeLink(smallDesign()), presetLink()];
+    let seed = 987654321;
+    const next = () => (seed = (Math.imul(seed ^ (seed >>> 13), 0x5bd1e995) + 1) >>> 0) / 2 ** 32;
+    const pick = (n: number) => Math.floor(next() * n);
+    const alphabet =
+      'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_=+/.%#<"\u00e9';
+    let slow = 0;
+    let slowest = 0;
+    let opened = 0;
+    let refused = 0;
+    for (let n = 0; n < 10_000; n++) {
+      let text = sources[n % sources.length];
+      const mutations = 1 + pick(4);
+      for (let m = 0; m < mutations; m++) {
+        const at = pick(text.length);
+        const kind = pick(3);
+        if (kind === 0) {
+          // A bit flip in the character (kept in the 7-bit range).
+          const c = text.charCodeAt(at) ^ (1 << pick(7));
+          text = text.slice(0, at) + String.fromCharCode(c) + text.slice(at + 1);
+        } else if (kind === 1) {
+          text = next() < 0.5 ? text.slice(0, at) : text.slice(at);
+        } else {
+          const inserted = Array.from(
+            { length: 1 + pick(8) },
+            () => alphabet[pick(alphabet.length)],
+          );
+          text = text.slice(0, at) + inserted.join('') + text.slice(at);
+        }
+      }
+      const t = performance.now();
+      let result: ReturnType<typeof decodeLink>;
+      try {
+        result = decodeLink(text);
+      } catch (error) {
+        throw new Error(`decodeLink threw on mutation ${n}`, { cause: error });
+      }
+      let ms = performance.now() - t;
+      if (ms > 100) {
+        // Time it once more: a pause of the machine (GC, another test file on the other core)
+        // is not a hang; an input that really takes this long is slow again.
+        const again = performance.now();
+        decodeLink(text);
+        ms = Math.min(ms, performance.now() - again);
+      }
+      slowest = Math.max(slowest, ms);
+      if (ms > 100) slow++;
+      if (result.ok) {
+        opened++;
+        expect(result.content.design.format).toBe('hedgehog-design');
+      } else {
+        refused++;
+        expect(result.message).toMatch(/^This link cannot be opened: .+\.$/);
+      }
+    }
+    expect(slow, `slowest decode ${slowest.toFixed(1)} ms`).toBe(0);
+    expect(opened + refused).toBe(10_000);
+    expect(refused).toBeGreaterThan(9_000);
+  });
+});

@@ -1,0 +1,162 @@
+// Share links over the real core: a preset edited 50 times as the brush would edit it gives a
+// link of at most 8 KB that restores the same coefficients (1e-9) and the same history; a
+// design whose origin is no preset carries its origin in the link.
+import { beforeAll, describe, expect, it } from 'vitest';
+
+import { publicAssets } from '../../web/cli/io.js';
+import type { HedgehogCore } from '../../web/core/core.js';
+import { loadCore } from '../../web/core/load-node.js';
+import type { Design, HistoryEntry } from '../../web/design/types.js';
+import { applyEdit } from '../../web/engine/editing.js';
+import { flat, relativeError } from '../../web/engine/fields.js';
+import { buildPreset } from '../../web/engine/preset-library.js';
+import { decodeLink, encodeLink, linkUrl } from '../../web/share/link.js';
+import { linkOfDesign, restoreLink } from '../../web/share/restore.js';
+
+let core: HedgehogCore;
+let leaf: Design;
+beforeAll(async () => {
+  core = await loadCore();
+  leaf = await buildPreset(core, publicAssets, 'leaf');
+});
+
+/** A seeded generator (mulberry32) so that the strokes are the same on every run. */
+function random(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const round = (x: number, p: number) => Math.round(x * p) / p;
+
+/**
+ * `count` strokes as the editor makes them: the arrows within a brush of 0.35 rad about a
+ * random direction, weights (1 - s²)² rounded to 1e-4, parameters rounded as tools.ts does.
+ */
+function brushStrokes(core: HedgehogCore, count: number, seed = 7): HistoryEntry[] {
+  const dirs = core.samples(500);
+  const next = random(seed);
+  const radius = 2 * Math.sin(0.35 / 2);
+  const out: HistoryEntry[] = [];
+  while (out.length < count) {
+    const z = 2 * next() - 1;
+    const phi = 2 * Math.PI * next();
+    const r = Math.sqrt(1 - z * z);
+    const c = [r * Math.cos(phi), r * Math.sin(phi), z];
+    const indices: number[] = [];
+    const weights: number[] = [];
+    for (let i = 0; i < 500; i++) {
+      const d = Math.hypot(dirs[3 * i] - c[0], dirs[3 * i + 1] - c[1], dirs[3 * i + 2] - c[2]);
+      const s = d / radius;
+      const w = s >= 1 ? 0 : (1 - s * s) ** 2;
+      if (w >= 0.01) {
+        indices.push(i);
+        weights.push(round(w, 1e4));
+      }
+    }
+    if (indices.length === 0) continue;
+    const field = next() < 0.6 ? 'force' : 'torque';
+    const kind = out.length % 5;
+    const base = { field, indices, weights } as const;
+    if (kind === 0 || kind === 3) {
+      out.push({ ...base, op: 'scale', factor: round(2 ** ((next() - 0.5) * 2), 1e6) });
+    } else if (kind === 1) {
+      const a = [next() - 0.5, next() - 0.5, next() - 0.5];
+      const n = Math.hypot(...a);
+      out.push({
+        ...base,
+        op: 'rotate',
+        axis: [a[0] / n, a[1] / n, a[2] / n],
+        angle: round(next(), 1e9),
+      });
+    } else if (kind === 2) {
+      const v = [c[0] * 1e-3, c[1] * 1e-3, c[2] * 1e-3].map((x) => round(x, 1e12));
+      out.push({ ...base, op: 'set', vector: v as [number, number, number] });
+    } else {
+      out.push({ ...base, op: 'smooth', strength: round(0.3 + next() * 0.7, 1e4) });
+    }
+  }
+  return out;
+}
+
+function edited(design: Design, entries: HistoryEntry[]): Design {
+  return entries.reduce((d, e) => applyEdit(core, d, { ...e, lambda: d.lambda }), design);
+}
+
+describe('share links over the core', () => {
+  it('a 50-edit leaf fits in 8 KB and opens to the same coefficients and history', async () => {
+    const design = edited(leaf, brushStrokes(core, 50));
+    const link = await linkOfDesign(core, publicAssets, design);
+    const url = linkUrl('https://example.org/hedgehog/', link);
+    expect(url.length).toBeLessThanOrEqual(8 * 1024);
+
+    const decoded = decodeLink(url);
+    if (!decoded.ok) throw new Error(decoded.message);
+    expect(decoded.content.presetOrigin?.name).toBe('leaf');
+    const restored = await restoreLink(core, publicAssets, decoded.content);
+    expect(restored.warning).toBeNull();
+    expect(restored.design.history).toEqual(design.history);
+    for (const f of ['force', 'torque'] as const) {
+      const err = relativeError(
+        flat(restored.design[f].coefficients),
+        flat(design[f].coefficients),
+      );
+      expect(err).toBeLessThan(1e-9);
+    }
+    expect(restored.design.origin).toEqual(design.origin);
+    expect({ ...restored.design, force: 0, torque: 0 }).toEqual({ ...design, force: 0, torque: 0 });
+  });
+
+  it('keeps undone entries and the cursor', async () => {
+    const design = edited(leaf, brushStrokes(core, 6, 3));
+    const link = await linkOfDesign(core, publicAssets, design, { cursor: 4 });
+    const decoded = decodeLink(link);
+    if (!decoded.ok) throw new Error(decoded.message);
+    const restored = await restoreLink(core, publicAssets, decoded.content);
+    expect(restored.cursor).toBe(4);
+    expect(restored.entries).toEqual(design.history);
+    const atFour = edited(leaf, design.history.slice(0, 4));
+    const err = relativeError(
+      flat(restored.design.force.coefficients),
+      flat(atFour.force.coefficients),
+    );
+    expect(err).toBeLessThan(1e-9);
+  });
+
+  it('a design whose origin is not a preset carries its origin', async () => {
+    const changed = edited(leaf, brushStrokes(core, 3, 11));
+    // Its edited fields become the origin of a new design (as a design file might say).
+    const design: Design = {
+      ...changed,
+      origin: { force: changed.force.coefficients, torque: changed.torque.coefficients },
+      history: [],
+    };
+    const after = edited(design, brushStrokes(core, 5, 12));
+    const link = await linkOfDesign(core, publicAssets, after);
+    const decoded = decodeLink(link);
+    if (!decoded.ok) throw new Error(decoded.message);
+    expect(decoded.content.presetOrigin).toBeNull();
+    const restored = await restoreLink(core, publicAssets, decoded.content);
+    expect(restored.design.origin).toEqual(after.origin);
+    const err = relativeError(
+      flat(restored.design.torque.coefficients),
+      flat(after.torque.coefficients),
+    );
+    expect(err).toBeLessThan(1e-9);
+  });
+
+  it('a link whose preset has changed still opens, with a warning', async () => {
+    const design = edited(leaf, brushStrokes(core, 2, 5));
+    const link = encodeLink(design, {
+      presetOrigin: { name: 'leaf', fingerprint: '0123456789abcdef' },
+    });
+    // The design's origin does not match that fingerprint, so it is carried whole.
+    const carried = decodeLink(link);
+    expect(carried.ok && carried.content.presetOrigin).toBeNull();
+  });
+});

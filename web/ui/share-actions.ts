@@ -1,0 +1,337 @@
+// Designs leaving and entering the page: share links (#d=…, "Copy link"), autosave of every
+// finished edit (localStorage), design files (save, open, drag and drop) and exports of the
+// fall (CSV, JSON, .glb). Text from a link or a file is data: shown with textContent only.
+import { InputError } from '../design/errors.js';
+import { designToJson } from '../design/serialize.js';
+import { framesFromFlat, trajectoryToCsv, trajectoryToJson } from '../design/trajectory.js';
+import type { Trajectory } from '../design/trajectory.js';
+import type { Design } from '../design/types.js';
+import { parseDesignText } from '../design/validate.js';
+import { motionToGlb } from '../share/gltf-export.js';
+import type { LinkContent, PresetOrigin } from '../share/link.js';
+import {
+  decodeLink,
+  encodeLink,
+  linkFromFragment,
+  linkUrl,
+  originFingerprint,
+  presetNameOf,
+} from '../share/link.js';
+import { completeDesign } from '../share/restore.js';
+import type { App } from './app.js';
+import { describeError } from './messages.js';
+
+/** Where the last finished edit is kept (a version-1 link and the time it was saved). */
+export const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
+
+const MESH_EXTENSIONS = /\.(obj|stl|gltf|glb)$/i;
+
+export class ShareActions {
+  /** Fingerprints of the preset origins this page has built, by preset name. */
+  private readonly presets = new Map<string, PresetOrigin>();
+  /** The last link written to the autosave (to skip writing the same one again). */
+  private saved = '';
+
+  constructor(private readonly app: App) {
+    this.buildButtons();
+    this.installDrop();
+  }
+
+  /** Records today's origin of a preset just loaded (its design is still unedited). */
+  async presetLoaded(name: string): Promise<void> {
+    try {
+      const { design } = await this.app.client.getDesign();
+      if (design.history.length === 0 && presetNameOf(design) === name) {
+        this.presets.set(name, { name, fingerprint: originFingerprint(design.origin) });
+      }
+    } catch {
+      // The worker restarted meanwhile: the link will carry the origin in full.
+    }
+  }
+
+  /** The link of the design with its whole history (undone entries too) and cursor. */
+  async currentLink(): Promise<string> {
+    const { design, cursor } = await this.app.client.getDesign(true);
+    return this.linkOf(design, cursor);
+  }
+
+  private linkOf(design: Design, cursor: number): string {
+    const name = presetNameOf(design);
+    return encodeLink(design, { cursor, presetOrigin: name ? this.presets.get(name) : undefined });
+  }
+
+  /** "Copy link": the link to the clipboard and to the address bar. */
+  async copyLink(): Promise<void> {
+    let url: string;
+    try {
+      url = linkUrl(location.href, await this.currentLink());
+    } catch (error) {
+      this.app.messages.error(`No link could be made: ${describeError(error)}`);
+      return;
+    }
+    history.replaceState(null, '', url);
+    const kb = (url.length / 1024).toFixed(1);
+    try {
+      await navigator.clipboard.writeText(url);
+      this.app.messages.info(`Link copied (${kb} KB): it holds the design and its history.`);
+    } catch {
+      this.app.messages.info(
+        `The link (${kb} KB) is in the address bar; the clipboard was not available.`,
+      );
+    }
+  }
+
+  /**
+   * Opens the design a link holds, with its undo history. Returns false (with a message, the
+   * design unchanged) for a bad link.
+   */
+  async openLink(text: string, what = 'link'): Promise<boolean> {
+    const result = decodeLink(text);
+    if (!result.ok) {
+      this.app.messages.error(
+        what === 'link' ? result.message : `The autosaved design could not be restored.`,
+      );
+      return false;
+    }
+    try {
+      await this.openContent(result.content);
+      return true;
+    } catch (error) {
+      this.app.messages.error(`This ${what} could not be opened: ${describeError(error)}`);
+      return false;
+    }
+  }
+
+  private async openContent(content: LinkContent): Promise<void> {
+    const client = this.app.client;
+    let origin = null;
+    if (content.presetOrigin) {
+      const name = content.presetOrigin.name;
+      await client.loadPreset(name);
+      const { design } = await client.getDesign();
+      origin = design.origin;
+      this.presets.set(name, { name, fingerprint: originFingerprint(origin) });
+    }
+    const { design, warning } = completeDesign(content, origin);
+    const loaded = await client.openDesign(design, content.cursor);
+    this.app.open(loaded);
+    this.app.showPresetOf(design);
+    if (warning) this.app.messages.info(warning);
+  }
+
+  /** After each finished change: the design and its history to localStorage. */
+  autosave(design: Design, cursor: number): void {
+    let link: string;
+    try {
+      link = this.linkOf(design, cursor);
+    } catch {
+      return; // A design whose link would be refused (markup in its name) is not saved.
+    }
+    if (location.hash && linkFromFragment(location.hash) !== null) {
+      history.replaceState(null, '', linkUrl(location.href, link));
+    }
+    if (link === this.saved) return;
+    try {
+      localStorage.setItem(AUTOSAVE_KEY, JSON.stringify({ link, saved: Date.now() }));
+      this.saved = link;
+    } catch {
+      // Storage full or disabled: the design stays in the page.
+    }
+  }
+
+  /** Restores the autosaved design, if any; false where there is none or it is unreadable. */
+  async restoreAutosave(): Promise<boolean> {
+    let link: unknown;
+    try {
+      const raw = localStorage.getItem(AUTOSAVE_KEY);
+      if (raw === null) return false;
+      link = (JSON.parse(raw) as { link?: unknown }).link;
+    } catch {
+      link = undefined;
+    }
+    if (typeof link !== 'string' || !(await this.openLink(link, 'autosaved design'))) {
+      localStorage.removeItem(AUTOSAVE_KEY);
+      return false;
+    }
+    this.saved = link;
+    this.app.messages.info('Your last design and its history are back (autosaved).');
+    return true;
+  }
+
+  /** Opens a design file's text; a bad file leaves the design as it was. */
+  async openDesignText(text: string, fileName: string): Promise<void> {
+    let design: Design;
+    try {
+      design = parseDesignText(text);
+    } catch (error) {
+      const reason = error instanceof InputError ? error.message : describeError(error);
+      this.app.messages.error(`${fileName} is not a design file: ${reason}`);
+      return;
+    }
+    try {
+      const name = presetNameOf(design);
+      if (name && !this.presets.has(name)) {
+        // Learn the preset's origin first, so that the link of this design can name it.
+        await this.app.client.loadPreset(name);
+        await this.presetLoaded(name);
+      }
+      const loaded = await this.app.client.openDesign(design);
+      this.app.open(loaded);
+      this.app.showPresetOf(design);
+      this.app.messages.info(`Opened ${fileName}.`);
+    } catch (error) {
+      this.app.messages.error(`${fileName} could not be opened: ${describeError(error)}`);
+    }
+  }
+
+  async openFile(file: File): Promise<void> {
+    if (MESH_EXTENSIONS.test(file.name)) {
+      this.app.messages.error(
+        `${file.name}: importing meshes is not available yet; the design is unchanged.`,
+      );
+      return;
+    }
+    if (file.size > 50 * 1024 * 1024) {
+      this.app.messages.error(`${file.name} is too large for a design file.`);
+      return;
+    }
+    await this.openDesignText(await file.text(), file.name);
+  }
+
+  async saveDesign(): Promise<void> {
+    try {
+      const { design } = await this.app.client.getDesign();
+      download(`${fileStem(design.name)}.hedgehog.json`, designToJson(design), 'application/json');
+    } catch (error) {
+      this.app.messages.error(`The design could not be saved: ${describeError(error)}`);
+    }
+  }
+
+  /** The fall shown now, as the trajectory of formats.md. */
+  private trajectory(): Trajectory | null {
+    const packed = this.app.snapshot?.trajectory;
+    if (!packed) return null;
+    return {
+      format: 'hedgehog-trajectory',
+      version: 1,
+      fps: packed.fps,
+      end: packed.end,
+      frames: framesFromFlat(packed.frames, packed.frameCount),
+    };
+  }
+
+  exportTrajectory(kind: 'csv' | 'json' | 'glb'): void {
+    const trajectory = this.trajectory();
+    if (!trajectory) return;
+    const stem = fileStem(this.app.snapshot?.name ?? 'design');
+    try {
+      if (kind === 'csv') download(`${stem}.csv`, trajectoryToCsv(trajectory), 'text/csv');
+      else if (kind === 'json') {
+        download(`${stem}.trajectory.json`, trajectoryToJson(trajectory), 'application/json');
+      } else {
+        const mesh = this.app.loaded?.mesh ?? null;
+        const bytes = motionToGlb(mesh, trajectory, { name: this.app.snapshot?.name });
+        download(`${stem}.glb`, bytes, 'model/gltf-binary');
+      }
+    } catch (error) {
+      this.app.messages.error(`The export failed: ${describeError(error)}`);
+    }
+  }
+
+  private buildButtons(): void {
+    const toolbar = document.getElementById('toolbar');
+    if (!toolbar) return;
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = '.json,application/json';
+    input.id = 'file-input';
+    input.hidden = true;
+    input.addEventListener('change', () => {
+      const file = input.files?.[0];
+      input.value = '';
+      if (file) void this.openFile(file);
+    });
+    const button = (id: string, label: string, title: string, run: () => void) => {
+      const b = document.createElement('button');
+      b.id = id;
+      b.textContent = label;
+      b.title = title;
+      b.addEventListener('click', run);
+      return b;
+    };
+    // "Copy link" on the toolbar; files and exports in a small "File" menu beside it.
+    const menu = document.createElement('details');
+    menu.className = 'file-menu';
+    menu.id = 'file-menu';
+    const summary = document.createElement('summary');
+    summary.textContent = 'File';
+    summary.title = 'Open, save and export (you can also drop a design file on the page)';
+    const items = document.createElement('div');
+    items.className = 'file-menu-items';
+    const item = (id: string, label: string, title: string, run: () => void) =>
+      button(id, label, title, () => {
+        menu.open = false;
+        run();
+      });
+    items.append(
+      item('open-file', 'Open design…', 'Open a design file (or drop it on the page)', () =>
+        input.click(),
+      ),
+      item('save-file', 'Save design', 'Save the design file (JSON, with its history)', () => {
+        void this.saveDesign();
+      }),
+      item('export-csv', 'Export fall (CSV)', 'The fall, frame by frame', () =>
+        this.exportTrajectory('csv'),
+      ),
+      item('export-json', 'Export fall (JSON)', 'The fall, frame by frame', () =>
+        this.exportTrajectory('json'),
+      ),
+      item('export-glb', 'Export animation (.glb)', 'The body falling, as a glTF animation', () =>
+        this.exportTrajectory('glb'),
+      ),
+    );
+    menu.append(summary, items);
+    document.addEventListener('pointerdown', (event) => {
+      if (menu.open && !menu.contains(event.target as Node)) menu.open = false;
+    });
+    const group = document.createElement('div');
+    group.className = 'group';
+    group.append(
+      input,
+      button('copy-link', 'Copy link', 'Copy a link holding the design and its history', () => {
+        void this.copyLink();
+      }),
+      menu,
+    );
+    toolbar.insertBefore(group, toolbar.querySelector('.spacer'));
+  }
+
+  private installDrop(): void {
+    window.addEventListener('dragover', (event) => {
+      if (event.dataTransfer?.types.includes('Files')) event.preventDefault();
+    });
+    window.addEventListener('drop', (event) => {
+      const file = event.dataTransfer?.files[0];
+      if (!file) return;
+      event.preventDefault();
+      void this.openFile(file);
+    });
+  }
+}
+
+function fileStem(name: string): string {
+  const stem = name.replace(/[^\w.-]+/g, '-').replace(/^-+|-+$/g, '');
+  return stem.slice(0, 80) || 'design';
+}
+
+function download(name: string, data: string | Uint8Array, type: string): void {
+  const part = typeof data === 'string' ? data : (data.slice().buffer as ArrayBuffer);
+  const url = URL.createObjectURL(new Blob([part], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
