@@ -1,26 +1,13 @@
 // `hedgehog link` and `hedgehog simulate -o out.glb` as a user runs them: a design file's link
 // opens back to the same design, a bad link is bad input (exit 2, a message, nothing written).
-import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { validateBytes } from 'gltf-validator';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { packageRoot } from '../../web/core/load-node.js';
+import { cliSandbox } from './cli-runner.js';
 import { flat, relativeError } from '../../web/engine/fields.js';
 
-const root = packageRoot();
-const dir = mkdtempSync(join(tmpdir(), 'hedgehog-cli-share-'));
-const file = (name: string) => join(dir, name);
-
-function hedgehog(...args: string[]) {
-  const run = spawnSync(process.execPath, [join(root, 'bin', 'hedgehog.js'), ...args], {
-    encoding: 'utf8',
-    cwd: dir,
-  });
-  return { status: run.status, stdout: run.stdout, stderr: run.stderr };
-}
+const { file, hedgehog } = cliSandbox('hedgehog-cli-share-');
 
 interface DesignFile {
   force: { coefficients: number[][] };

@@ -1,24 +1,11 @@
 // The hedgehog command as a user runs it: outputs, exit status 2 with a message naming the
 // key path on bad input, and no file written in that case.
-import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { packageRoot } from '../../web/core/load-node.js';
+import { cliSandbox } from './cli-runner.js';
 
-const root = packageRoot();
-const dir = mkdtempSync(join(tmpdir(), 'hedgehog-cli-'));
-const file = (name: string) => join(dir, name);
-
-function hedgehog(...args: string[]) {
-  const run = spawnSync(process.execPath, [join(root, 'bin', 'hedgehog.js'), ...args], {
-    encoding: 'utf8',
-    cwd: dir,
-  });
-  return { status: run.status, stdout: run.stdout, stderr: run.stderr };
-}
+const { file, hedgehog } = cliSandbox('hedgehog-cli-');
 
 let leaf: Record<string, unknown>;
 beforeAll(() => {

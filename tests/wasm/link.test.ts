@@ -8,6 +8,7 @@ import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
 import type { Design, HistoryEntry } from '../../web/design/types.js';
 import { applyEdit } from '../../web/engine/editing.js';
+import { seededRandom } from '../../web/engine/ensemble.js';
 import { flat, relativeError } from '../../web/engine/fields.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
 import { decodeLink, encodeLink, linkUrl } from '../../web/share/link.js';
@@ -20,18 +21,6 @@ beforeAll(async () => {
   leaf = await buildPreset(core, publicAssets, 'leaf');
 });
 
-/** A seeded generator (mulberry32) so that the strokes are the same on every run. */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 const round = (x: number, p: number) => Math.round(x * p) / p;
 
 /**
@@ -40,7 +29,7 @@ const round = (x: number, p: number) => Math.round(x * p) / p;
  */
 function brushStrokes(core: HedgehogCore, count: number, seed = 7): HistoryEntry[] {
   const dirs = core.samples(500);
-  const next = random(seed);
+  const next = seededRandom(seed);
   const radius = 2 * Math.sin(0.35 / 2);
   const out: HistoryEntry[] = [];
   while (out.length < count) {

@@ -2,8 +2,8 @@
 // from slightly perturbed starts. Perturbations are deterministic for a given seed.
 import { SIM_PARAMS } from '../core/core.js';
 
-/** A small deterministic generator (mulberry32) so an ensemble is the same on every run. */
-function random(seed: number): () => number {
+/** A small deterministic generator (mulberry32): uniform in [0, 1), the same for a seed. */
+export function seededRandom(seed: number): () => number {
   let a = seed >>> 0;
   return () => {
     a = (a + 0x6d2b79f5) >>> 0;
@@ -26,7 +26,7 @@ export function ensembleStarts(
   tiltDegrees = 10,
 ) {
   if (params.length !== SIM_PARAMS) throw new Error('ensembleStarts: bad parameter block');
-  const next = random(seed);
+  const next = seededRandom(seed);
   const starts: Float64Array[] = [params.slice()];
   for (let i = 1; i < count; i++) {
     const p = params.slice();
