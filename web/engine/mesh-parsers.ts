@@ -153,13 +153,17 @@ export function parseGlb(bytes: Uint8Array, maxTriangles = Infinity): TriangleMe
     offset = start + chunkLength + ((4 - (chunkLength % 4)) % 4);
   }
   if (json === undefined) throw new MeshError('glTF: the file has no JSON chunk');
-  return gltfMesh(json, (index, buffer) => {
-    if (index === 0 && buffer.uri === undefined) {
-      if (!bin) throw new MeshError('glTF: buffer 0 refers to a BIN chunk the file lacks');
-      return bin;
-    }
-    return embeddedBuffer(buffer, index);
-  }, maxTriangles);
+  return gltfMesh(
+    json,
+    (index, buffer) => {
+      if (index === 0 && buffer.uri === undefined) {
+        if (!bin) throw new MeshError('glTF: buffer 0 refers to a BIN chunk the file lacks');
+        return bin;
+      }
+      return embeddedBuffer(buffer, index);
+    },
+    maxTriangles,
+  );
 }
 
 /** A .gltf JSON file whose buffers are embedded as base64 data URIs. */
@@ -207,7 +211,8 @@ function embeddedBuffer(buffer: GltfBuffer, index: number): Uint8Array {
 }
 
 type Json = Record<string, unknown>;
-const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);
+const isObject = (v: unknown): v is Json =>
+  typeof v === 'object' && v !== null && !Array.isArray(v);
 const list = (v: unknown): unknown[] => (Array.isArray(v) ? v : []);
 
 function indexInto<T>(array: unknown[], index: unknown, what: string): T {
@@ -314,7 +319,9 @@ function gltfMesh(
       if (!children.has(i)) visit(i, IDENTITY, 0);
     });
   } else {
-    meshes.forEach((_, i) => instances.push({ mesh: indexInto<Json>(meshes, i, 'mesh'), matrix: IDENTITY }));
+    meshes.forEach((_, i) =>
+      instances.push({ mesh: indexInto<Json>(meshes, i, 'mesh'), matrix: IDENTITY }),
+    );
   }
 
   // Count first (from the accessors), so that a huge file is refused before reading data.
@@ -337,8 +344,7 @@ function gltfMesh(
       }
       const attributes = isObject(primitive.attributes) ? primitive.attributes : {};
       if (attributes.POSITION === undefined) continue;
-      const source =
-        primitive.indices !== undefined ? primitive.indices : attributes.POSITION;
+      const source = primitive.indices !== undefined ? primitive.indices : attributes.POSITION;
       const count = Number(indexInto<Json>(accessors, source, 'accessor').count);
       if (!Number.isInteger(count) || count < 0) throw new MeshError('glTF: a bad accessor count');
       total += Math.floor(count / 3);
@@ -451,7 +457,11 @@ function gltfMesh(
       m[4] * (m[1] * m[10] - m[9] * m[2]) +
       m[8] * (m[1] * m[6] - m[5] * m[2]);
     if (det < 0) {
-      for (let t = triangles.length - (indices.length - (indices.length % 3)); t < triangles.length; t += 3) {
+      for (
+        let t = triangles.length - (indices.length - (indices.length % 3));
+        t < triangles.length;
+        t += 3
+      ) {
         const swap = triangles[t + 1];
         triangles[t + 1] = triangles[t + 2];
         triangles[t + 2] = swap;

@@ -109,7 +109,10 @@ export function encodeLink(design: Design, options: EncodeOptions = {}): string 
     presetNameOf(design) === preset.name &&
     originFingerprint(design.origin) === preset.fingerprint;
 
-  const rest: Record<string, unknown> = structuredClone(design);
+  // An imported mesh (body.meshData) stays local: the link names its file only.
+  const body: Record<string, unknown> = { ...design.body };
+  delete body.meshData;
+  const rest: Record<string, unknown> = structuredClone({ ...design, body });
   delete rest.history;
   delete (rest.force as Record<string, unknown>).coefficients;
   delete (rest.torque as Record<string, unknown>).coefficients;
@@ -342,6 +345,9 @@ function readPayload(payload: unknown): LinkContent {
 
   const body = source.body;
   if (isJsonObject(body) && typeof body.mesh === 'string') checkMeshName(body.mesh);
+  if (isJsonObject(body) && Object.hasOwn(body, 'meshData')) {
+    throw InputError.at('design.body.meshData', 'a link holds no mesh (it stays local)');
+  }
   if (presetOrigin && (!isJsonObject(body) || body.mesh !== `preset:${presetOrigin.name}`)) {
     throw InputError.at('originPreset', 'names a preset the design’s mesh does not');
   }

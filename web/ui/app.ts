@@ -137,11 +137,13 @@ export class App {
     }
   }
 
-  /** Shows the preset a design's mesh names in the preset menu. */
-  showPresetOf(design: Design): void {
+  /** Shows the preset a design's mesh names in the preset menu (none for an imported mesh). */
+  showPresetOf(design: Pick<Design, 'body'>): void {
     const mesh = design.body.mesh;
     if (typeof mesh === 'string' && mesh.startsWith('preset:')) {
       byId<HTMLSelectElement>('preset').value = mesh.slice('preset:'.length);
+    } else if (typeof mesh === 'string') {
+      byId<HTMLSelectElement>('preset').selectedIndex = -1;
     }
   }
 

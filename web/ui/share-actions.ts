@@ -7,6 +7,7 @@ import { framesFromFlat, trajectoryToCsv, trajectoryToJson } from '../design/tra
 import type { Trajectory } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
 import { parseDesignText } from '../design/validate.js';
+import { MAX_IMPORT_BYTES, type MeshData } from '../engine/mesh-import.js';
 import { motionToGlb } from '../share/gltf-export.js';
 import type { LinkContent, PresetOrigin } from '../share/link.js';
 import {
@@ -19,18 +20,30 @@ import {
 } from '../share/link.js';
 import { completeDesign } from '../share/restore.js';
 import type { App } from './app.js';
+import { askMeshImportOptions } from './mesh-import-dialog.js';
 import { describeError } from './messages.js';
 
 /** Where the last finished edit is kept (a version-1 link and the time it was saved). */
 export const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
 
-const MESH_EXTENSIONS = /\.(obj|stl|gltf|glb)$/i;
+/** Mesh files (the last ones are refused by the importer with a message naming the four read). */
+const MESH_EXTENSIONS = /\.(obj|stl|gltf|glb|ply|fbx|3ds|dae|3mf|blend|usdz?|off|x3d|wrl)$/i;
+/** An imported mesh is autosaved beside the link when its JSON is at most this long. */
+const MAX_AUTOSAVED_MESH = 3_000_000;
+
+/** The autosave's copy of an imported mesh (links never hold one). */
+interface SavedMesh {
+  name: string;
+  data: MeshData;
+}
 
 export class ShareActions {
   /** Fingerprints of the preset origins this page has built, by preset name. */
   private readonly presets = new Map<string, PresetOrigin>();
   /** The last link written to the autosave (to skip writing the same one again). */
   private saved = '';
+  /** Whether the last link made left an imported mesh out (it stays local). */
+  private leftMeshOut = false;
 
   constructor(private readonly app: App) {
     this.buildButtons();
@@ -52,6 +65,7 @@ export class ShareActions {
   /** The link of the design with its whole history (undone entries too) and cursor. */
   async currentLink(): Promise<string> {
     const { design, cursor } = await this.app.client.getDesign(true);
+    this.leftMeshOut = design.body.meshData !== undefined;
     return this.linkOf(design, cursor);
   }
 
@@ -71,12 +85,18 @@ export class ShareActions {
     }
     history.replaceState(null, '', url);
     const kb = (url.length / 1024).toFixed(1);
+    const local = this.leftMeshOut
+      ? ' The imported mesh stays on this computer: elsewhere a box of the same mass and ' +
+        'inertia stands in for it (send the saved design file to share the mesh).'
+      : '';
     try {
       await navigator.clipboard.writeText(url);
-      this.app.messages.info(`Link copied (${kb} KB): it holds the design and its history.`);
+      this.app.messages.info(
+        `Link copied (${kb} KB): it holds the design and its history.${local}`,
+      );
     } catch {
       this.app.messages.info(
-        `The link (${kb} KB) is in the address bar; the clipboard was not available.`,
+        `The link (${kb} KB) is in the address bar; the clipboard was not available.${local}`,
       );
     }
   }
@@ -113,10 +133,16 @@ export class ShareActions {
       this.presets.set(name, { name, fingerprint: originFingerprint(origin) });
     }
     const { design, warning } = completeDesign(content, origin);
+    // A link names an imported mesh only; this browser may have it from the autosave.
+    const saved = savedMesh();
+    if (saved && design.body.mesh === saved.name && design.body.meshData === undefined) {
+      design.body.meshData = saved.data;
+    }
     const loaded = await client.openDesign(design, content.cursor);
     this.app.open(loaded);
     this.app.showPresetOf(design);
-    if (warning) this.app.messages.info(warning);
+    const notes = [warning, ...(loaded.notes ?? [])].filter(Boolean);
+    if (notes.length) this.app.messages.info(notes.join(' '));
   }
 
   /** After each finished change: the design and its history to localStorage. */
@@ -131,8 +157,14 @@ export class ShareActions {
       history.replaceState(null, '', linkUrl(location.href, link));
     }
     if (link === this.saved) return;
+    const entry: { link: string; saved: number; mesh?: SavedMesh } = { link, saved: Date.now() };
+    const data = design.body.meshData as MeshData | undefined;
+    if (data && typeof design.body.mesh === 'string') {
+      const mesh = { name: design.body.mesh, data };
+      if (JSON.stringify(mesh).length <= MAX_AUTOSAVED_MESH) entry.mesh = mesh;
+    }
     try {
-      localStorage.setItem(AUTOSAVE_KEY, JSON.stringify({ link, saved: Date.now() }));
+      localStorage.setItem(AUTOSAVE_KEY, JSON.stringify(entry));
       this.saved = link;
     } catch {
       // Storage full or disabled: the design stays in the page.
@@ -178,7 +210,7 @@ export class ShareActions {
       const loaded = await this.app.client.openDesign(design);
       this.app.open(loaded);
       this.app.showPresetOf(design);
-      this.app.messages.info(`Opened ${fileName}.`);
+      this.app.messages.info([`Opened ${fileName}.`, ...(loaded.notes ?? [])].join(' '));
     } catch (error) {
       this.app.messages.error(`${fileName} could not be opened: ${describeError(error)}`);
     }
@@ -186,9 +218,7 @@ export class ShareActions {
 
   async openFile(file: File): Promise<void> {
     if (MESH_EXTENSIONS.test(file.name)) {
-      this.app.messages.error(
-        `${file.name}: importing meshes is not available yet; the design is unchanged.`,
-      );
+      await this.importMesh(file);
       return;
     }
     if (file.size > 50 * 1024 * 1024) {
@@ -196,6 +226,47 @@ export class ShareActions {
       return;
     }
     await this.openDesignText(await file.text(), file.name);
+  }
+
+  /**
+   * Imports a mesh file as the new design: the worker checks it, the dialog asks for scale,
+   * up axis and material, the worker builds the design. Any refusal shows its message and
+   * leaves the design and its history as they were.
+   */
+  async importMesh(file: File): Promise<void> {
+    const unchanged = 'The design is unchanged.';
+    if (file.size > MAX_IMPORT_BYTES) {
+      this.app.messages.error(
+        `${file.name}: the file is larger than ${MAX_IMPORT_BYTES / 2 ** 20} MB. ${unchanged}`,
+      );
+      return;
+    }
+    try {
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      const summary = await this.app.client.inspectMesh(file.name, bytes);
+      const options = await askMeshImportOptions(summary);
+      if (!options) {
+        this.app.messages.info(`Import of ${summary.fileName} cancelled. ${unchanged}`);
+        return;
+      }
+      if (summary.triangles > 20_000) {
+        const seconds = Math.max(1, Math.round(summary.triangles / 16_000));
+        this.app.messages.info(
+          `Importing ${summary.fileName}: sampling ${summary.triangles.toLocaleString('en')} ` +
+            `triangles takes about ${seconds} s…`,
+        );
+      }
+      const loaded = await this.app.client.importMesh(file.name, bytes, options);
+      this.app.open(loaded);
+      this.app.showPresetOf({ body: { mass: 1, inertia: [], mesh: summary.fileName } });
+      this.app.playback.time = 0;
+      this.app.playback.playing = true;
+      this.app.messages.info(
+        `Imported ${summary.fileName}: ${(loaded.notes ?? []).join('; ')}. Edit it like a preset.`,
+      );
+    } catch (error) {
+      this.app.messages.error(`${describeError(error)}. ${unchanged}`);
+    }
   }
 
   async saveDesign(): Promise<void> {
@@ -251,6 +322,16 @@ export class ShareActions {
       input.value = '';
       if (file) void this.openFile(file);
     });
+    const meshInput = document.createElement('input');
+    meshInput.type = 'file';
+    meshInput.accept = '.obj,.stl,.glb,.gltf';
+    meshInput.id = 'mesh-input';
+    meshInput.hidden = true;
+    meshInput.addEventListener('change', () => {
+      const file = meshInput.files?.[0];
+      meshInput.value = '';
+      if (file) void this.importMesh(file);
+    });
     const button = (id: string, label: string, title: string, run: () => void) => {
       const b = document.createElement('button');
       b.id = id;
@@ -277,6 +358,12 @@ export class ShareActions {
       item('open-file', 'Open design…', 'Open a design file (or drop it on the page)', () =>
         input.click(),
       ),
+      item(
+        'import-mesh',
+        'Import mesh…',
+        'Make a design of your own object: an OBJ, STL, glTF or .glb file (or drop it on the page)',
+        () => meshInput.click(),
+      ),
       item('save-file', 'Save design', 'Save the design file (JSON, with its history)', () => {
         void this.saveDesign();
       }),
@@ -298,6 +385,7 @@ export class ShareActions {
     group.className = 'group';
     group.append(
       input,
+      meshInput,
       button('copy-link', 'Copy link', 'Copy a link holding the design and its history', () => {
         void this.copyLink();
       }),
@@ -316,6 +404,17 @@ export class ShareActions {
       event.preventDefault();
       void this.openFile(file);
     });
+  }
+}
+
+/** The imported mesh the autosave holds, if any. */
+function savedMesh(): SavedMesh | null {
+  try {
+    const raw = localStorage.getItem(AUTOSAVE_KEY);
+    const mesh = raw === null ? undefined : (JSON.parse(raw) as { mesh?: SavedMesh }).mesh;
+    return mesh && typeof mesh.name === 'string' && typeof mesh.data === 'object' ? mesh : null;
+  } catch {
+    return null;
   }
 }
 

@@ -2,11 +2,13 @@
 // coalesced (at most one in flight, only the latest waiting), and a watchdog that declares
 // the worker dead when it crashes or stops answering.
 import type { Design, HistoryEntry } from '../design/types.js';
+import type { ImportOptions } from '../engine/mesh-import.js';
 import type {
   Calls,
   CallType,
   DesignParams,
   Loaded,
+  MeshSummary,
   Request,
   Snapshot,
   WorkerMessage,
@@ -37,7 +39,12 @@ interface Pending {
  */
 export const HANG_TIMEOUT_MS = 5_000;
 /** Opening a design replays its history (a new λ per entry costs a new fit factor each). */
-const LONG_CALLS: ReadonlySet<CallType> = new Set(['loadPreset', 'openDesign']);
+const LONG_CALLS: ReadonlySet<CallType> = new Set([
+  'loadPreset',
+  'openDesign',
+  'inspectMesh',
+  'importMesh',
+]);
 const LONG_CALL_TIMEOUT_MS = 30_000;
 
 type ArgsOf<K extends CallType> = Calls[K]['args'];
@@ -85,8 +92,10 @@ export class CoreClient {
     this.ready.catch(() => undefined);
     this.watchdog = setInterval(() => {
       const now = performance.now();
+      // Requests queued behind a long call wait for it: they get the long limit too.
+      const long = [...this.pending.values()].some((p) => LONG_CALLS.has(p.type));
       for (const p of this.pending.values()) {
-        const limit = LONG_CALLS.has(p.type)
+        const limit = long
           ? Math.max(LONG_CALL_TIMEOUT_MS, this.hangTimeoutMs)
           : this.hangTimeoutMs;
         if (now - p.sent > limit) {
@@ -213,6 +222,16 @@ export class CoreClient {
 
   openDesign(design: Design, cursor?: number): Promise<Loaded> {
     return this.call('openDesign', { design, cursor });
+  }
+
+  /** Reads and checks a mesh file in the worker; rejects with the refusal's message. */
+  inspectMesh(fileName: string, bytes: Uint8Array): Promise<MeshSummary> {
+    return this.call('inspectMesh', { fileName, bytes });
+  }
+
+  /** Imports a mesh file as the new design; on a refusal the design is unchanged. */
+  importMesh(fileName: string, bytes: Uint8Array, options: ImportOptions): Promise<Loaded> {
+    return this.call('importMesh', { fileName, bytes, options });
   }
 
   setParams(params: Partial<DesignParams>): Promise<Snapshot> {

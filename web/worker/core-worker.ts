@@ -35,6 +35,8 @@ const handlers: { [K in CallType]: Handler<K> } = {
   setParams: (s, r) => s.setParams(r.params),
   getDesign: (s, r) => s.getDesign(r.withRedo),
   openDesign: (s, r) => s.openDesign(r.design, r.cursor),
+  inspectMesh: (s, r) => s.inspectMesh(r.fileName, r.bytes),
+  importMesh: (s, r) => s.importMesh(r.fileName, r.bytes, r.options),
   hang: () => {
     for (;;) {
       // A hung core, as the watchdog's test needs it: no answer, no message handled.

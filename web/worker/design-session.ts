@@ -7,13 +7,29 @@ import { rows } from '../engine/fields.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { loadPresetMesh, loadPresetSpec } from '../engine/preset-library.js';
 import { presetBody, presetDesign } from '../engine/preset.js';
+import type { ImportOptions } from '../engine/mesh-import.js';
+import {
+  importDesign,
+  localBodyMesh,
+  MAX_IMPORT_BYTES,
+  MeshError,
+  readMeshFile,
+  suggestedScale,
+} from '../engine/mesh-import.js';
 import { simulationParams } from '../engine/simulation.js';
 import { InputError } from '../design/errors.js';
 import { freshGroup, GROUP_KEY, stepAfter, stepBefore } from '../design/history-steps.js';
 import type { Design, HistoryEntry, Vec3 } from '../design/types.js';
 import { parseDesign, parseEdit } from '../design/validate.js';
 import { eulerDegreesFromQuaternion, quaternionFromEulerDegrees } from './orientation.js';
-import type { BodyMesh, DesignParams, Loaded, PackedTrajectory, Snapshot } from './protocol.js';
+import type {
+  BodyMesh,
+  DesignParams,
+  Loaded,
+  MeshSummary,
+  PackedTrajectory,
+  Snapshot,
+} from './protocol.js';
 
 /** States kept beyond this many are dropped (all but every tenth) and replayed on demand. */
 const MAX_CACHED_STATES = 120;
@@ -51,15 +67,61 @@ export class DesignSession {
    */
   async openDesign(design: Design, cursor = design.history.length): Promise<Loaded> {
     let mesh: BodyMesh | null = null;
+    const notes: string[] = [];
     const name = typeof design.body.mesh === 'string' ? design.body.mesh : '';
     if (name.startsWith('preset:')) {
       const spec = await loadPresetSpec(this.assets, name.slice('preset:'.length));
       const body = presetBody(this.core, spec, await loadPresetMesh(this.assets, spec));
       mesh = { vertices: body.mesh.vertices, triangles: Uint32Array.from(body.mesh.triangles) };
+    } else {
+      // An imported mesh travels in body.meshData; without it, a box of the body's inertia.
+      const local = localBodyMesh(design);
+      if (local) {
+        mesh = { vertices: local.mesh.vertices, triangles: Uint32Array.from(local.mesh.triangles) };
+        if (local.placeholder) {
+          notes.push(
+            `The mesh ${name} is not in this design (an imported mesh stays on the computer ` +
+              'it was imported on): a box of the same mass and inertia stands in for it.',
+          );
+        }
+      }
     }
     const loaded = this.open(parseDesign(design), mesh);
+    if (notes.length) loaded.notes = notes;
     if (cursor === this.cursor) return loaded;
     return { ...loaded, snapshot: this.jumpTo(cursor) };
+  }
+
+  /** Reads and checks a mesh file; nothing in the session changes. */
+  inspectMesh(fileName: string, bytes: Uint8Array): MeshSummary {
+    const read = readMeshFile(fileName, checkedBytes(fileName, bytes));
+    return {
+      fileName: read.fileName,
+      format: read.format,
+      vertices: read.mesh.vertices.length / 3,
+      triangles: read.mesh.triangles.length / 3,
+      closed: read.closed,
+      openEdges: read.openEdges,
+      nonManifoldEdges: read.nonManifoldEdges,
+      extent: read.extent,
+      suggestedScale: suggestedScale(read.extent),
+      notes: read.notes,
+    };
+  }
+
+  /**
+   * Replaces the design by one made of a mesh file (history empty), as a preset's is made;
+   * every check runs before the current design is touched, so a refusal changes nothing.
+   */
+  importMesh(fileName: string, bytes: Uint8Array, options: ImportOptions = {}): Loaded {
+    const read = readMeshFile(fileName, checkedBytes(fileName, bytes));
+    const made = importDesign(this.core, read, options);
+    const loaded = this.open(made.design, {
+      vertices: made.mesh.vertices,
+      triangles: Uint32Array.from(made.mesh.triangles),
+    });
+    loaded.notes = made.notes;
+    return loaded;
   }
 
   /** Opens a design (its history replayed); `mesh` is what the views draw. */
@@ -278,6 +340,21 @@ export class DesignSession {
       params: paramsOf(design),
     };
   }
+}
+
+/** The bytes of a mesh file as posted (a Uint8Array, or an ArrayBuffer), size-checked. */
+function checkedBytes(fileName: string, bytes: unknown): Uint8Array {
+  const data =
+    bytes instanceof Uint8Array
+      ? bytes
+      : bytes instanceof ArrayBuffer
+        ? new Uint8Array(bytes)
+        : null;
+  if (!data) throw new MeshError(`${fileName}: no file data`);
+  if (data.length > MAX_IMPORT_BYTES) {
+    throw new MeshError(`${fileName}: the file is larger than ${MAX_IMPORT_BYTES / 2 ** 20} MB`);
+  }
+  return data;
 }
 
 function paramsOf(d: Design): DesignParams {

@@ -2,6 +2,7 @@
 // type, each reply the same id; both are discriminated unions checked by the compiler.
 import type { Design, FieldName, HistoryEntry } from '../design/types.js';
 import type { TrajectoryEnd } from '../design/trajectory.js';
+import type { ImportOptions } from '../engine/mesh-import.js';
 
 /** M x 3 arrows (C = Y A at the sample directions) of both fields, body frame. */
 export interface FieldArrows {
@@ -64,6 +65,30 @@ export interface Loaded {
   mesh: BodyMesh | null;
   /** Largest arrow length of each field at the design's origin: the panels' fixed scale. */
   originScale: { force: number; torque: number };
+  /** Notes for the user about the opened design (an imported mesh's checks, a stand-in mesh). */
+  notes?: string[];
+}
+
+/** A mesh file as dropped, with the import choices (engine/mesh-import.ts). */
+export interface MeshFileArgs {
+  fileName: string;
+  bytes: Uint8Array;
+}
+
+/** What a mesh file holds, checked, before it is imported (for the import dialog). */
+export interface MeshSummary {
+  fileName: string;
+  format: string;
+  vertices: number;
+  triangles: number;
+  closed: boolean;
+  openEdges: number;
+  nonManifoldEdges: number;
+  /** Bounding-box size in file units. */
+  extent: [number, number, number];
+  /** A scale that makes an absurd size plausible, or null. */
+  suggestedScale: number | null;
+  notes: string[];
 }
 
 /** Each call: its arguments and its result. */
@@ -83,6 +108,10 @@ export interface Calls {
   getDesign: { args: { withRedo?: boolean }; result: { design: Design; cursor: number } };
   /** Opens a design (a restart restores the last one): history replayed, cursor set. */
   openDesign: { args: { design: Design; cursor?: number }; result: Loaded };
+  /** Reads and checks a mesh file (nothing changes); a MeshError for a refused file. */
+  inspectMesh: { args: MeshFileArgs; result: MeshSummary };
+  /** Imports a mesh file as a new design (history empty); on failure nothing changes. */
+  importMesh: { args: MeshFileArgs & { options: ImportOptions }; result: Loaded };
   /** For the tests of the watchdog: the worker spins for ever and answers nothing more. */
   hang: { args: Record<string, never>; result: null };
 }
