@@ -3,6 +3,7 @@
 import createHedgehogCore from '../../build/wasm/hedgehog-core.mjs';
 import wasmUrl from '../../build/wasm/hedgehog-core.wasm?url';
 import { HedgehogCore } from '../core/core.js';
+import { DEFAULTS } from '../design/defaults.js';
 import { DesignSession } from './design-session.js';
 import { FetchAssets } from './fetch-assets.js';
 import type { Calls, CallType, ReadyMessage, Reply, Request, WorkerErrorInfo } from './protocol.js';
@@ -17,7 +18,11 @@ function errorInfo(error: unknown): WorkerErrorInfo {
 
 async function start(): Promise<DesignSession> {
   const wasm = await createHedgehogCore({ locateFile: () => wasmUrl });
-  return new DesignSession(new HedgehogCore(wasm), new FetchAssets(`${scope.location.origin}/`));
+  const core = new HedgehogCore(wasm);
+  // The factorisation every preset's fit needs (M = 500, N = 30, λ = 1, ~0.2 s), built while
+  // the main thread is still building its views rather than after the first request.
+  core.fitter(DEFAULTS.samples, DEFAULTS.degree, DEFAULTS.lambda);
+  return new DesignSession(core, new FetchAssets(`${scope.location.origin}/`));
 }
 
 type Handler<K extends CallType> = (
