@@ -8,6 +8,7 @@
 // fields (the sign of an axial field cancels in a linear map); scale, smooth and reset keep
 // their parameters; set's vector becomes S v (force) or −S v (torque).
 import type { FieldName, HistoryEntry, Vec3 } from '../design/types.js';
+import { symmetricEigen } from '../engine/symmetric-eigen.js';
 
 export interface SymmetryPlane {
   /** Unit normal of the plane (body frame); the plane passes through the centre of mass. */
@@ -166,44 +167,7 @@ function principalAxes(vertices: Float64Array): Vec3[] {
     for (let r = 0; r < 3; r++)
       for (let c = 0; c < 3; c++) a[r][c] += vertices[i + r] * vertices[i + c];
   }
-  const v = [
-    [1, 0, 0],
-    [0, 1, 0],
-    [0, 0, 1],
-  ];
-  for (let sweep = 0; sweep < 30; sweep++) {
-    const off = Math.abs(a[0][1]) + Math.abs(a[0][2]) + Math.abs(a[1][2]);
-    if (off <= 1e-15 * (Math.abs(a[0][0]) + Math.abs(a[1][1]) + Math.abs(a[2][2]))) break;
-    for (const [p, q] of [
-      [0, 1],
-      [0, 2],
-      [1, 2],
-    ]) {
-      if (a[p][q] === 0) continue;
-      const theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
-      const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-      const c = 1 / Math.sqrt(t * t + 1);
-      const s = t * c;
-      for (let k = 0; k < 3; k++) {
-        const akp = a[k][p];
-        const akq = a[k][q];
-        a[k][p] = c * akp - s * akq;
-        a[k][q] = s * akp + c * akq;
-      }
-      for (let k = 0; k < 3; k++) {
-        const apk = a[p][k];
-        const aqk = a[q][k];
-        a[p][k] = c * apk - s * aqk;
-        a[q][k] = s * apk + c * aqk;
-      }
-      for (let k = 0; k < 3; k++) {
-        const vkp = v[k][p];
-        const vkq = v[k][q];
-        v[k][p] = c * vkp - s * vkq;
-        v[k][q] = s * vkp + c * vkq;
-      }
-    }
-  }
+  const v = symmetricEigen(a).vectors;
   return [0, 1, 2].map((col) => {
     const axis: Vec3 = [v[0][col], v[1][col], v[2][col]];
     const n = Math.hypot(...axis) || 1;
