@@ -10,8 +10,8 @@ import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
 import type { Design } from '../../web/design/types.js';
-import { bodyMesh } from '../../web/engine/body-mesh.js';
-import { buildPreset, contactVertices } from '../../web/engine/preset-library.js';
+import { bodyMesh, contactVertices } from '../../web/engine/body-mesh.js';
+import { buildPreset } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
 import { animationKeys, motionToGlb } from '../../web/share/gltf-export.js';
 

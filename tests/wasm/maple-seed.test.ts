@@ -8,7 +8,8 @@ import { loadCore } from '../../web/core/load-node.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
 import type { Design, Quat, Vec3 } from '../../web/design/types.js';
 import { publicAssets } from '../../web/cli/io.js';
-import { buildPreset, contactVertices } from '../../web/engine/preset-library.js';
+import { contactVertices } from '../../web/engine/body-mesh.js';
+import { buildPreset } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
 
 let core: HedgehogCore;

@@ -18,7 +18,7 @@ import {
   MeshError,
   symmetricEigen,
 } from '../../web/engine/mesh-import.js';
-import { contactVertices } from '../../web/engine/preset-library.js';
+import { contactVertices } from '../../web/engine/body-mesh.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
 import { toBase64Url } from '../../web/share/base64url.js';
 import { motionToGlb } from '../../web/share/gltf-export.js';

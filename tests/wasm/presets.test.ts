@@ -7,7 +7,8 @@ import { loadCore } from '../../web/core/load-node.js';
 import type { Design } from '../../web/design/types.js';
 import { parseDesign } from '../../web/design/validate.js';
 import { publicAssets } from '../../web/cli/io.js';
-import { buildPreset, contactVertices, PRESET_NAMES } from '../../web/engine/preset-library.js';
+import { contactVertices } from '../../web/engine/body-mesh.js';
+import { buildPreset, PRESET_NAMES } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
 
 let core: HedgehogCore;

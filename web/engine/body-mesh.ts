@@ -23,3 +23,13 @@ export async function bodyMesh(
   const spec = await loadPresetSpec(source, name);
   return presetBody(core, spec, await loadPresetMesh(source, spec)).mesh;
 }
+
+/** The body-frame vertices that touch the ground: the body mesh's, else none (the centre of
+ * mass touches down). */
+export async function contactVertices(
+  core: HedgehogCore,
+  source: AssetSource,
+  design: Design,
+): Promise<Float64Array | undefined> {
+  return (await bodyMesh(core, source, design))?.vertices;
+}

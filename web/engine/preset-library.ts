@@ -3,9 +3,8 @@
 import type { HedgehogCore, TriangleMesh } from '../core/core.js';
 import { InputError } from '../design/errors.js';
 import type { Design } from '../design/types.js';
-import { localBodyMesh } from './mesh-import.js';
 import { parseObj } from './obj-mesh.js';
-import { presetBody, presetDesign } from './preset.js';
+import { presetDesign } from './preset.js';
 import type { PresetSpec } from './preset.js';
 
 /** Reads a text asset by its path relative to public/. */
@@ -46,24 +45,4 @@ export async function buildPreset(
 ): Promise<Design> {
   const spec = await loadPresetSpec(source, name);
   return presetDesign(core, spec, await loadPresetMesh(source, spec));
-}
-
-/**
- * The body-frame vertices used for ground contact: the preset's mesh centred on its centre
- * of mass where the design names a preset mesh, an imported mesh's (`body.meshData`, or the
- * box of its inertia where the file is not at hand), else none (the centre of mass touches down).
- */
-export async function contactVertices(
-  core: HedgehogCore,
-  source: AssetSource,
-  design: Design,
-): Promise<Float64Array | undefined> {
-  const mesh = design.body.mesh;
-  if (typeof mesh !== 'string' || !mesh.startsWith('preset:')) {
-    return localBodyMesh(design)?.mesh.vertices;
-  }
-  const name = mesh.slice('preset:'.length);
-  if (!isPresetName(name)) return undefined;
-  const spec = await loadPresetSpec(source, name);
-  return presetBody(core, spec, await loadPresetMesh(source, spec)).mesh.vertices;
 }
