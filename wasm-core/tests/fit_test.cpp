@@ -3,6 +3,8 @@
 // each tool's formula, the reference vector, and refusals that write nothing.
 #include <doctest/doctest.h>
 
+#include "vector_reader.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -134,28 +136,7 @@ const std::vector<Op>& all_ops() {
 
 const double* params_of(const Op& op) { return op.params.empty() ? nullptr : op.params.data(); }
 
-// Minimal reader for the reference vector: the numbers of one JSON value after "key":.
-Vec json_numbers(const std::string& text, const std::string& key) {
-  const std::size_t at = text.find("\"" + key + "\"");
-  REQUIRE(at != std::string::npos);
-  std::size_t p = text.find(':', at) + 1;
-  while (text[p] == ' ') ++p;
-  Vec out;
-  int depth = 0;
-  do {
-    const char ch = text[p];
-    if (ch == '[') ++depth, ++p;
-    else if (ch == ']') --depth, ++p;
-    else if (ch == ',' || ch == ' ' || ch == '\n') ++p;
-    else {
-      char* end = nullptr;
-      out.push_back(std::strtod(text.c_str() + p, &end));
-      REQUIRE(end != text.c_str() + p);
-      p = std::size_t(end - text.c_str());
-    }
-  } while (depth > 0);
-  return out;
-}
+using hedgehog_test::json_numbers;
 
 }  // namespace
 
@@ -211,11 +192,7 @@ TEST_CASE("fit: at lambda = 0 the new arrows meet the edited arrows to 1e-9") {
 }
 
 TEST_CASE("fit: the fit reproduces vectors/fit_n4_m30.json to 1e-10, fast and dense") {
-  std::ifstream in(HEDGEHOG_VECTORS_DIR "/fit_n4_m30.json");
-  REQUIRE(in);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = hedgehog_test::read_text(HEDGEHOG_VECTORS_DIR "/fit_n4_m30.json");
   const int N = int(json_numbers(text, "degree")[0]), M = int(json_numbers(text, "samples")[0]);
   const double lambda = json_numbers(text, "lambda")[0];
   REQUIRE(text.find("\"op\": \"scale\"") != std::string::npos);

@@ -2,6 +2,8 @@
 // conservation laws, the isotropic-fall vector, and the exact path for the fast one.
 #include <doctest/doctest.h>
 
+#include "vector_reader.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -111,34 +113,7 @@ void detailed_fields(Design& d, int n, double k, double torque_scale, unsigned s
     }
 }
 
-// Minimal reader for the reference vector: the numbers of one JSON value after the
-// occurrence-th "key": (a number or nested arrays of numbers).
-Vec json_numbers(const std::string& text, const std::string& key, int occurrence = 0) {
-  std::size_t at = text.find("\"" + key + "\"");
-  for (int i = 0; i < occurrence && at != std::string::npos; ++i)
-    at = text.find("\"" + key + "\"", at + 1);
-  REQUIRE(at != std::string::npos);
-  std::size_t p = text.find(':', at) + 1;
-  while (text[p] == ' ') ++p;
-  Vec out;
-  int depth = 0;
-  do {
-    const char ch = text[p];
-    if (ch == '[') {
-      ++depth, ++p;
-    } else if (ch == ']') {
-      --depth, ++p;
-    } else if (ch == ',' || ch == ' ' || ch == '\n') {
-      ++p;
-    } else {
-      char* end = nullptr;
-      out.push_back(std::strtod(text.c_str() + p, &end));
-      REQUIRE(end != text.c_str() + p);
-      p = std::size_t(end - text.c_str());
-    }
-  } while (depth > 0);
-  return out;
-}
+using hedgehog_test::json_numbers;
 
 }  // namespace
 
@@ -181,11 +156,7 @@ TEST_CASE("sim: isotropic drag reaches the analytic terminal speed sqrt(2mg/(rho
 }
 
 TEST_CASE("sim: the isotropic-fall vector (scipy DOP853) is reproduced to 1e-6 m") {
-  std::ifstream in(HEDGEHOG_VECTORS_DIR "/isotropic_fall.json");
-  REQUIRE(in.good());
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = hedgehog_test::read_text(HEDGEHOG_VECTORS_DIR "/isotropic_fall.json");
   Design d;
   d.set_degree(int(json_numbers(text, "degree")[0]));
   const Vec inertia = json_numbers(text, "inertia");
