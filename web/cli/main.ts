@@ -6,6 +6,7 @@ import { InputError } from '../design/errors.js';
 import { MeshError } from '../engine/obj-mesh.js';
 import { UsageError } from './args.js';
 import { benchCommand } from './bench.js';
+import { importCommand } from './import-command.js';
 import { editCommand, evalCommand, presetCommand, simulateCommand } from './commands.js';
 import { linkCommand } from './link-command.js';
 
@@ -16,6 +17,8 @@ const USAGE = `usage: hedgehog <command> [options]
                                         apply one edit, history appended
   simulate design.json [-o out.json|out.csv|out.glb] [--exact]
                                         the falling motion
+  import MESH [--scale S] [--up y|z] [--material auto|thin|solid] [--density D]
+       [-o design.json]                 a design from an OBJ, STL or glTF/GLB mesh
   link design.json [--base URL]         the design's share link
   link --decode LINK [-o design.json]   the design a share link holds
   bench [--json]                        benchmark figures (targets.md)
@@ -27,6 +30,7 @@ const COMMANDS = {
   edit: editCommand,
   simulate: simulateCommand,
   link: linkCommand,
+  import: importCommand,
   bench: benchCommand,
 } as const;
 
