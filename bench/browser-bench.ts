@@ -43,15 +43,28 @@ async function openLeaf(browser: Browser, url: string): Promise<Page> {
 async function startupMs(
   browser: Browser,
   url: string,
-): Promise<{ median: number; runs: number[] }> {
+): Promise<{ median: number; runs: number[]; phases: Record<string, number> }> {
   const runs: number[] = [];
+  const marks: Record<string, number[]> = {};
   for (let i = 0; i <= STARTUP_LOADS; i++) {
     const page = await openLeaf(browser, url); // a fresh context: nothing cached
     const ms = (await page.evaluate(() => window.__hedgehog!.startupMs())) as number;
-    if (i > 0) runs.push(ms); // the first load warms the server and Chromium's disk state
+    const phases = (await page.evaluate(() =>
+      performance
+        .getEntriesByType('mark')
+        .filter((m) => m.name.startsWith('hedgehog:'))
+        .map((m) => [m.name.slice('hedgehog:'.length), m.startTime]),
+    )) as [string, number][];
+    if (i > 0) {
+      runs.push(ms); // the first load warms the server and Chromium's disk state
+      for (const [name, at] of phases) (marks[name] ??= []).push(at);
+    }
     await page.context().close();
   }
-  return { median: median(runs), runs };
+  const phases = Object.fromEntries(
+    Object.entries(marks).map(([name, at]) => [name, round(median(at))]),
+  );
+  return { median: median(runs), runs, phases };
 }
 
 /**
@@ -131,6 +144,8 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       edit_roundtrip_playing_ms: round(median(playing)),
       startup_ms: round(startup.median),
       startup_runs_ms: startup.runs.map(round),
+      // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
+      startup_phases_ms: startup.phases,
       browser: {
         runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
         chromium: await browser.version(),

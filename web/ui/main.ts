@@ -9,6 +9,8 @@ import { ShareActions } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
 import { linkFromFragment } from '../share/link.js';
 
+// Startup phases are marked (performance.mark 'hedgehog:…') for the benchmark's breakdown:
+// views-built, core-ready, design-loaded, then first-frame (app.ts).
 async function main(): Promise<void> {
   // The worker first, and a task's pause: it fetches and compiles the core while the views
   // (three WebGL contexts) are built, instead of after them.
@@ -19,12 +21,14 @@ async function main(): Promise<void> {
     early = null;
     return client;
   });
+  performance.mark('hedgehog:views-built');
   const hook = installTestHook(app);
   const share = new ShareActions(app);
   app.onPresetLoaded = (name) => share.presetLoaded(name);
   const loading = document.getElementById('loading') as HTMLElement;
   try {
     await app.client.whenReady();
+    performance.mark('hedgehog:core-ready');
   } catch (error) {
     loading.textContent = `The aerodynamics core failed to start: ${describeError(error)}`;
     return;
@@ -44,6 +48,7 @@ async function main(): Promise<void> {
     // A refused link's message stays in view over the default design.
     if (message && !app.messages.current) app.messages.error(message);
   }
+  performance.mark('hedgehog:design-loaded');
   // Autosave only from here on: a refused link or autosave is not written over yet.
   app.onSaved = (design, cursor) => share.autosave(design, cursor);
   loading.hidden = true;
