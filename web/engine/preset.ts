@@ -30,10 +30,9 @@ export interface PresetBody {
 
 /** Mass properties of the mesh with its point masses, and the mesh moved to the body frame. */
 export function presetBody(core: HedgehogCore, spec: PresetSpec, mesh: TriangleMesh): PresetBody {
-  const thin = spec.material.kind === 'thin';
-  const density = thin
-    ? (spec.material as { arealDensity: number }).arealDensity
-    : (spec.material as { density: number }).density;
+  const material = spec.material;
+  const thin = material.kind === 'thin';
+  const density = material.kind === 'thin' ? material.arealDensity : material.density;
   const shell = core.massProperties(mesh, thin ? 'thin' : 'solid', density);
   const parts = [
     { mass: shell.mass, position: shell.centreOfMass, inertia: shell.inertia },
@@ -87,7 +86,6 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
   const torque = fit(sampled.torque);
   const given = spec.rotationalDragScale ?? 1;
   const scale: Vec3 = typeof given === 'number' ? [given, given, given] : given;
-  const defaults = DEFAULTS;
   // Through the validator: the preset file's numbers are checked and normalised (a unit
   // quaternion), so the design reads back exactly as it is written.
   return parseDesign({
@@ -99,13 +97,13 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
     lambda,
     body: { mass: body.mass, inertia: body.inertia, mesh: `preset:${spec.name}` },
     air: {
-      density: defaults.air.density,
-      wind: [...defaults.air.wind] as Vec3,
+      density: DEFAULTS.air.density,
+      wind: [...DEFAULTS.air.wind] as Vec3,
       rotationalDrag: sampled.rotationalDrag.map((c, i) => c * scale[i]) as Vec3,
     },
-    gravity: [...defaults.gravity] as Vec3,
-    initial: { ...structuredClone(defaults.initial), ...structuredClone(spec.initial ?? {}) },
-    sim: { ...defaults.sim, ...(spec.sim ?? {}) },
+    gravity: [...DEFAULTS.gravity] as Vec3,
+    initial: { ...structuredClone(DEFAULTS.initial), ...structuredClone(spec.initial ?? {}) },
+    sim: { ...DEFAULTS.sim, ...(spec.sim ?? {}) },
     force: { coefficients: force },
     torque: { coefficients: torque },
     origin: { force: structuredClone(force), torque: structuredClone(torque) },
