@@ -293,6 +293,14 @@ export class Fitter {
     return this.handle;
   }
 
+  /**
+   * Forms what the fast edit needs beyond the fit from zero (G and P, ~0.15 s at M = 500,
+   * N = 30), so that the first edit does not: otherwise that edit builds them.
+   */
+  prepare(): void {
+    this.core.wasm._hh_fitter_prepare(this.live());
+  }
+
   /** Forgets the dense form's cached factor: the next editDense solves from scratch. */
   dropDenseFactor(): void {
     this.core.wasm._hh_fitter_drop_dense_factor(this.live());

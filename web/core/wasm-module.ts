@@ -20,6 +20,7 @@ export interface HedgehogWasm {
 
   _hh_fitter_create(samples: number, degree: number, lambda: number): number;
   _hh_fitter_destroy(fitter: number): void;
+  _hh_fitter_prepare(fitter: number): number;
   _hh_edit(
     fitter: number,
     A: Ptr,

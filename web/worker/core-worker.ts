@@ -19,8 +19,8 @@ function errorInfo(error: unknown): WorkerErrorInfo {
 async function start(): Promise<DesignSession> {
   const wasm = await createHedgehogCore({ locateFile: () => wasmUrl });
   const core = new HedgehogCore(wasm);
-  // The factorisation every preset's fit needs (M = 500, N = 30, λ = 1, ~0.2 s), built while
-  // the main thread is still building its views rather than after the first request.
+  // The Cholesky factor every preset's fit needs (M = 500, N = 30, λ = 1, ~0.06 s), built
+  // while the main thread is still building its views rather than after the first request.
   core.fitter(DEFAULTS.samples, DEFAULTS.degree, DEFAULTS.lambda);
   return new DesignSession(core, new FetchAssets(`${scope.location.origin}/`));
 }
@@ -59,6 +59,28 @@ session.then(
 // Requests are handled one after another, in the order they came, even the asynchronous ones.
 let queue: Promise<void> = Promise.resolve();
 
+// The fit from zero of the first design needs only the Cholesky factor; the fast edit's G and
+// P (~0.13 s) are formed once that design has been answered, off the startup critical path and
+// before the user's first edit (which would otherwise form them itself). A short pause first:
+// the main thread draws the design meanwhile (0.2-0.4 s in software WebGL), and on two cores
+// the worker's work would compete with that first frame.
+const PREPARE_DELAY_MS = 500;
+let editsPrepared = false;
+function prepareEditsAfter(request: Request, reply: Reply): void {
+  if (editsPrepared || !reply.ok) return;
+  if (request.type !== 'loadPreset' && request.type !== 'openDesign') return;
+  editsPrepared = true;
+  setTimeout(() => {
+    queue = queue.then(async () => {
+      try {
+        (await session).prepareEdits();
+      } catch {
+        // Not needed for correctness: the first edit forms them instead.
+      }
+    });
+  }, PREPARE_DELAY_MS);
+}
+
 scope.onmessage = (event: MessageEvent<Request>) => {
   const request = event.data;
   queue = queue.then(async () => {
@@ -72,5 +94,6 @@ scope.onmessage = (event: MessageEvent<Request>) => {
     }
     const transfer = reply.ok ? transferablesOf(reply.result) : [];
     scope.postMessage(reply, transfer);
+    prepareEditsAfter(request, reply);
   });
 };

@@ -17,6 +17,7 @@ import {
   suggestedScale,
 } from '../engine/mesh-import.js';
 import { simulationParams } from '../engine/simulation.js';
+import { DEFAULTS } from '../design/defaults.js';
 import { InputError } from '../design/errors.js';
 import { freshGroup, GROUP_KEY, stepAfter, stepBefore } from '../design/history-steps.js';
 import type { Design, HistoryEntry, Vec3 } from '../design/types.js';
@@ -272,6 +273,12 @@ export class DesignSession {
       history: this.entries.slice(0, upTo),
     });
     return { design: file, cursor: this.cursor };
+  }
+
+  /** Builds the open design's fast-edit factors (the first edit would otherwise). */
+  prepareEdits(): void {
+    const d = this.design ?? DEFAULTS;
+    this.core.fitter(d.samples, d.degree, d.lambda).prepare();
   }
 
   private current(): Design {

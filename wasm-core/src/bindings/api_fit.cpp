@@ -54,6 +54,13 @@ void hh_fitter_destroy(int fitter) {
   t[fitter - 1].reset();
 }
 
+int hh_fitter_prepare(int fitter) {
+  Fitter* f = lookup(fitter);
+  if (!f) return bad_handle(fitter);
+  f->prepare_edits();
+  return HH_OK;
+}
+
 int hh_edit(int fitter, const double* A, const double* C, const double* origin_arrows, int op,
             const double* params, const int* indices, const double* weights, int selected,
             double* A_out, double* C_out) {

@@ -28,11 +28,15 @@ int hh_field_eval(int degree, const double* coeffs, const double* dirs, int n, d
 int hh_samples(int count, double* out);
 
 // --- the fit (HedgehogAD eq. 2-3) and the edits of model.md ---------------------------------
-// A fitter holds Y (M x K) and, per lambda, G = (Y Y^T + lambda I)^-1 and P = Y^T G. Handles
-// are small positive ints; the factorisation for one (M, N, lambda) is built on first use and
-// cached inside the module, so creating a second fitter with the same numbers is cheap.
+// A fitter holds Y (M x K) and, per lambda, the Cholesky factor of Y Y^T + lambda I and (formed
+// on the first hh_edit or by hh_fitter_prepare) G = (Y Y^T + lambda I)^-1 and P = Y^T G.
+// Handles are small positive ints; the factorisation for one (M, N, lambda) is built on first
+// use and cached inside the module, so creating a second fitter with the same numbers is cheap.
 int hh_fitter_create(int samples, int degree, double lambda);  // > 0, or 0 on failure
 void hh_fitter_destroy(int fitter);
+// Forms G and P now (shared by every fitter of the same numbers), so that the first hh_edit
+// does not: a fit from zero (hh_fit_arrows) never needs them.
+int hh_fitter_prepare(int fitter);
 
 enum hh_edit_op {
   HH_OP_SCALE = 0,   // params[0] = factor > 0

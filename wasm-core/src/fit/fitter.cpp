@@ -4,7 +4,8 @@
 // Building, per (M, N): Y row by row with ShBasis, Y Y^T by a symmetric rank-K update.
 // Per lambda: the Cholesky factor L L^T = Y Y^T + lambda I (refused unless it succeeds and its
 // reciprocal condition estimate exceeds kMinRcond, so lambda = 0 with M > K or clustered
-// samples gives HH_NOT_CONVERGED rather than noise), G = L^-T L^-1 symmetrised, P^T = G Y.
+// samples gives HH_NOT_CONVERGED rather than noise); on the first fast edit (or
+// prepare_edits), G = L^-T L^-1 symmetrised and P^T = G Y. Fits from A = 0 use L alone.
 // The dense reference factors Y^T Y + lambda I (K x K) on first use.
 //
 // The fast edit keeps A and C planar (x, y and z components each contiguous) so that the
@@ -68,7 +69,7 @@ void touch(std::vector<T>& cache, std::size_t i) {
 }
 
 double factor_bytes(const FitFactors& f) {
-  double n = double(f.G.size() + f.Pt.size());
+  double n = double(f.L.size() + f.G.size() + f.Pt.size());
   if (f.dense) n += double(f.basis->count) * f.basis->count;
   return 8.0 * n;
 }
@@ -101,9 +102,26 @@ std::shared_ptr<const FitBasis> basis_for(int samples, int degree) {
   return b;
 }
 
+// Drops least recently used factorisations (never the most recent one) beyond the limits.
+void trim_factor_cache() {
+  auto& cache = factor_cache();
+  double bytes = 0;
+  for (const auto& c : cache) bytes += factor_bytes(*c);
+  while (cache.size() > 1 && (cache.size() > kMaxCachedFactors || bytes > kFactorCacheBytes)) {
+    bytes -= factor_bytes(*cache.back());
+    cache.pop_back();
+  }
+}
+
 }  // namespace
 
 long fit_factorisations_built() { return g_built; }
+
+double fit_cache_bytes() {
+  double bytes = 0;
+  for (const auto& c : factor_cache()) bytes += factor_bytes(*c);
+  return bytes;
+}
 
 int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFactors>* out) {
   if (samples < 1 || samples > kMaxFitSamples)
@@ -129,8 +147,12 @@ int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFacto
   }
 
   auto basis = basis_for(samples, degree);
-  const int m = basis->samples, k = basis->count;
-  Eigen::MatrixXd H = Eigen::Map<const Eigen::MatrixXd>(basis->gram.data(), m, m);
+  const int m = basis->samples;
+  auto f = std::make_shared<FitFactors>();
+  f->basis = basis;
+  f->lambda = lambda;
+  f->L = basis->gram;  // factored in place: L in the lower triangle
+  Eigen::Map<Eigen::MatrixXd> H(f->L.data(), m, m);
   H.diagonal().array() += lambda;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(H);
   if (llt.info() != Eigen::Success)
@@ -140,32 +162,40 @@ int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFacto
   if (!(rc > kMinRcond))
     return fail(HH_NOT_CONVERGED, "Y Y^T + lambda I is too ill-conditioned to fit (reciprocal "
                                   "condition " + std::to_string(rc) + "); raise lambda");
-
-  auto f = std::make_shared<FitFactors>();
-  f->basis = basis;
-  f->lambda = lambda;
-  {
-    Eigen::MatrixXd G = Eigen::MatrixXd::Identity(m, m);
-    llt.solveInPlace(G);
-    f->G.resize(std::size_t(m) * m);
-    Eigen::Map<RowMat> Gs(f->G.data(), m, m);
-    Gs = 0.5 * (G + G.transpose());
-  }
-  H.resize(0, 0);
-  f->Pt.resize(std::size_t(m) * k);
-  Eigen::Map<RowMat>(f->Pt.data(), m, k).noalias() =
-      Eigen::Map<const RowMat>(f->G.data(), m, m) * Eigen::Map<const RowMat>(basis->Y.data(), m, k);
   ++g_built;
 
   cache.insert(cache.begin(), f);
-  double bytes = 0;
-  for (const auto& c : cache) bytes += factor_bytes(*c);
-  while (cache.size() > 1 && (cache.size() > kMaxCachedFactors || bytes > kFactorCacheBytes)) {
-    bytes -= factor_bytes(*cache.back());
-    cache.pop_back();
-  }
+  trim_factor_cache();
   *out = f;
   return HH_OK;
+}
+
+void prepare_edits(FitFactors* f) {
+  if (f->edits_prepared()) return;
+  const int m = f->basis->samples, k = f->basis->count;
+  // G = L^-T L^-1 I, formed in its own storage and symmetrised in place (so the peak stays at
+  // the 3 M^2 + 2 M K doubles of the memory bound).
+  f->G.assign(std::size_t(m) * m, 0.0);
+  Eigen::Map<Eigen::MatrixXd> G(f->G.data(), m, m);
+  G.diagonal().setOnes();
+  const Eigen::Map<const Eigen::MatrixXd> L(f->L.data(), m, m);
+  L.triangularView<Eigen::Lower>().solveInPlace(G);
+  L.triangularView<Eigen::Lower>().adjoint().solveInPlace(G);
+  for (int j = 0; j < m; ++j)
+    for (int i = j + 1; i < m; ++i) G(i, j) = G(j, i) = 0.5 * (G(i, j) + G(j, i));
+  f->Pt.resize(std::size_t(m) * k);
+  Eigen::Map<RowMat>(f->Pt.data(), m, k).noalias() =
+      Eigen::Map<const RowMat>(f->G.data(), m, m) *
+      Eigen::Map<const RowMat>(f->basis->Y.data(), m, k);
+  // The factorisation grew: it counts as used now, and the cache may have to shed others.
+  auto& cache = factor_cache();
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    if (cache[i].get() == f) {
+      touch(cache, i);
+      break;
+    }
+  }
+  trim_factor_cache();
 }
 
 std::shared_ptr<const std::vector<int>> fit_neighbours(const FitBasis& basis) {
@@ -191,8 +221,6 @@ Fitter::Fitter(std::shared_ptr<FitFactors> factors)
   rs_.resize(3 * std::size_t(M));
   a_.resize(3 * std::size_t(K));
   c_.resize(3 * std::size_t(M));
-  all_.resize(M);
-  for (int i = 0; i < M; ++i) all_[i] = i;
 }
 
 int Fitter::prepare(const double* A, const double* C, const double* origin, int op,
@@ -315,6 +343,7 @@ int Fitter::edit(const double* A, const double* C, const double* origin, int op,
   Edit e;
   if (int s = prepare(A, C, origin, op, params, indices, weights, selected, A_out, C_out, &e))
     return s;
+  if (!f_->edits_prepared()) hedgehog::prepare_edits(f_.get());
   const int K = basis_->count, M = basis_->samples;
   double *ax = a_.data(), *ay = ax + K, *az = ay + K;
   for (int k = 0; k < K; ++k) {
@@ -371,9 +400,77 @@ int Fitter::fit_arrows(const double* target, double* A_out, double* C_out) {
   if (!target) return fail(HH_BAD_ARGUMENT, "the fit needs target arrows");
   if (!A_out || !C_out) return fail(HH_BAD_ARGUMENT, "the fit needs output arrays");
   if (!all_finite(target, 3L * M)) return fail(HH_BAD_ARGUMENT, "target arrows are not finite");
+  const int K = basis_->count;
+  const double lambda = f_->lambda;
+  // Planar, as in the edit: X = L^-T L^-1 target in rs_ (x, y, z each M long), A = Y^T X in
+  // a_, Y A = target - lambda X in c_; plain loops over contiguous columns of L and rows of Y
+  // (faster in WebAssembly than Eigen's triangular solve with three right-hand sides).
+  double* __restrict xx = rs_.data();
+  double* __restrict xy = xx + M;
+  double* __restrict xz = xy + M;
+  for (int i = 0; i < M; ++i) {
+    xx[i] = target[3 * i];
+    xy[i] = target[3 * i + 1];
+    xz[i] = target[3 * i + 2];
+  }
+  const double* Ld = f_->L.data();
+  for (int j = 0; j < M; ++j) {  // L y = t, column by column
+    const double* __restrict l = Ld + std::size_t(j) * M;
+    const double d = l[j];
+    const double x0 = xx[j] /= d, y0 = xy[j] /= d, z0 = xz[j] /= d;
+    for (int i = j + 1; i < M; ++i) {
+      xx[i] -= l[i] * x0;
+      xy[i] -= l[i] * y0;
+      xz[i] -= l[i] * z0;
+    }
+  }
+  for (int j = M - 1; j >= 0; --j) {  // L^T x = y, the dot of column j below the diagonal
+    const double* __restrict l = Ld + std::size_t(j) * M;
+    double sx = 0, sy = 0, sz = 0;
+    for (int i = j + 1; i < M; ++i) {
+      sx += l[i] * xx[i];
+      sy += l[i] * xy[i];
+      sz += l[i] * xz[i];
+    }
+    const double d = l[j];
+    xx[j] = (xx[j] - sx) / d;
+    xy[j] = (xy[j] - sy) / d;
+    xz[j] = (xz[j] - sz) / d;
+  }
+  double* __restrict ax = a_.data();
+  double* __restrict ay = ax + K;
+  double* __restrict az = ay + K;
   std::fill(a_.begin(), a_.end(), 0.0);
-  std::fill(c_.begin(), c_.end(), 0.0);
-  apply(all_.data(), M, target);
+  const double* Yd = basis_->Y.data();
+  int i = 0;
+  for (; i + 2 <= M; i += 2) {
+    const double* __restrict y0 = Yd + std::size_t(i) * K;
+    const double* __restrict y1 = y0 + K;
+    const double x0 = xx[i], x1 = xx[i + 1], u0 = xy[i], u1 = xy[i + 1];
+    const double v0 = xz[i], v1 = xz[i + 1];
+    for (int k = 0; k < K; ++k) {
+      ax[k] += y0[k] * x0 + y1[k] * x1;
+      ay[k] += y0[k] * u0 + y1[k] * u1;
+      az[k] += y0[k] * v0 + y1[k] * v1;
+    }
+  }
+  for (; i < M; ++i) {
+    const double* __restrict y0 = Yd + std::size_t(i) * K;
+    const double x0 = xx[i], u0 = xy[i], v0 = xz[i];
+    for (int k = 0; k < K; ++k) {
+      ax[k] += y0[k] * x0;
+      ay[k] += y0[k] * u0;
+      az[k] += y0[k] * v0;
+    }
+  }
+  double* __restrict cx = c_.data();
+  double* __restrict cy = cx + M;
+  double* __restrict cz = cy + M;
+  for (int j = 0; j < M; ++j) {
+    cx[j] = target[3 * j] - lambda * xx[j];
+    cy[j] = target[3 * j + 1] - lambda * xy[j];
+    cz[j] = target[3 * j + 2] - lambda * xz[j];
+  }
   return write_out(A_out, C_out);
 }
 

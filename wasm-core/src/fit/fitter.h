@@ -13,11 +13,16 @@
 // smallest change of A meeting C_edited exactly) as long as Y Y^T is non-singular (M <= K and
 // well-spread samples); the dense form needs lambda > 0.
 // Fitting a whole field from A = 0 is the edit with S = all samples and C_edited = target:
-//   A = P target,  Y A = target - lambda G target.
+//   X = (Y Y^T + lambda I)^-1 target (two triangular solves with the Cholesky factor L),
+//   A = Y^T X,  Y A = target - lambda X,
+// which needs neither G nor P: a factorisation is created with L only (the M^3 / 3 of the
+// Cholesky), and G (M^3) and P^T (K M^2) are formed on the first fast edit or by
+// prepare_edits(), so that fitting the first preset does not wait for them.
 //
-// Storage: G (symmetric) and P^T are kept row-major M x M and M x K, so that the columns
-// G[:, i] and P[:, i] the edit needs are contiguous rows. Factorisations live in a small
-// module-level LRU cache keyed by (M, N, lambda); fitters share them.
+// Storage: L column-major M x M (lower triangle); G (symmetric) and P^T row-major M x M and
+// M x K, so that the columns G[:, i] and P[:, i] the edit needs are contiguous rows.
+// Factorisations live in a small module-level LRU cache keyed by (M, N, lambda); fitters
+// share them, and G and P^T formed later count toward the cache's memory limit from then on.
 #pragma once
 
 #include <memory>
@@ -29,8 +34,8 @@ namespace hedgehog {
 
 constexpr int kMaxFitSamples = 100000;
 constexpr int kMaxFitDegree = 60;
-// Memory bound on one factorisation: 3 M^2 + 2 M K doubles (Y Y^T, G, the factor's working
-// copy, Y and P^T). 3.2e7 doubles = 256 MB; M = 500, N = 30 needs 1.7e6.
+// Memory bound on one factorisation: 3 M^2 + 2 M K doubles (Y Y^T, L, G, Y and P^T).
+// 3.2e7 doubles = 256 MB; M = 500, N = 30 needs 1.7e6.
 constexpr double kMaxFitDoubles = 3.2e7;
 
 // Y, the samples and Y Y^T for one (M, N); shared by every lambda.
@@ -43,13 +48,16 @@ struct FitBasis {
 
 struct DenseFactor;  // the Cholesky factor of Y^T Y + lambda I (K x K), Eigen inside
 
-// G and P^T for one (M, N, lambda), and, built on first use, the dense factor.
+// The Cholesky factor for one (M, N, lambda); G and P^T, built on first need; and, built on
+// first use, the dense factor.
 struct FitFactors {
   std::shared_ptr<const FitBasis> basis;
   double lambda = 1;
-  std::vector<double> G;   // M x M, symmetric: row i = G[:, i]
-  std::vector<double> Pt;  // M x K row-major: row i = P[:, i]
+  std::vector<double> L;   // M x M column-major, lower triangle: L L^T = Y Y^T + lambda I
+  std::vector<double> G;   // M x M, symmetric: row i = G[:, i] (empty until prepared)
+  std::vector<double> Pt;  // M x K row-major: row i = P[:, i] (empty until prepared)
   std::shared_ptr<DenseFactor> dense;
+  bool edits_prepared() const { return !Pt.empty(); }
   ~FitFactors();
 };
 
@@ -57,8 +65,13 @@ struct FitFactors {
 // HH_BAD_ARGUMENT for numbers out of range, HH_NOT_CONVERGED when Y Y^T + lambda I is not
 // (numerically) positive definite.
 int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFactors>* out);
+// Forms G and P^T if they are not built yet (they are shared by every fitter of these
+// numbers), then drops least recently used factorisations beyond the cache's memory limit.
+void prepare_edits(FitFactors* factors);
 // How many (M, N, lambda) factorisations were built so far (the cache's misses), for tests.
 long fit_factorisations_built();
+// Bytes held by the cached factorisations (L, G, P^T and dense factors), for tests.
+double fit_cache_bytes();
 // The 6-nearest-neighbour table for M samples (min(6, M-1) per row), cached per M.
 std::shared_ptr<const std::vector<int>> fit_neighbours(const FitBasis& basis);
 
@@ -85,7 +98,10 @@ class Fitter {
                  int selected, double* A_out, double* C_out);
   // Forgets the dense factor (shared by every fitter of this (M, N, lambda)).
   void drop_dense_factor() { f_->dense.reset(); }
-  // A = P target, Y A = target - lambda G target.
+  // Builds G and P^T now (the first edit would otherwise).
+  void prepare_edits() { hedgehog::prepare_edits(f_.get()); }
+  // X = (Y Y^T + lambda I)^-1 target by the Cholesky factor, A = Y^T X,
+  // Y A = target - lambda X. Does not need (nor build) G and P^T.
   int fit_arrows(const double* target, double* A_out, double* C_out);
   // C = Y A.
   int arrows(const double* A, double* C_out) const;
@@ -107,7 +123,6 @@ class Fitter {
   std::vector<double> a_;        // 3 x K planar A
   std::vector<double> c_;        // 3 x M planar C
   std::vector<double> dense_c_;  // M x 3 C_edited for the dense form
-  std::vector<int> all_;         // 0..M-1
 };
 
 }  // namespace hedgehog
