@@ -113,6 +113,39 @@ void trim_factor_cache() {
   }
 }
 
+
+// (x, y, z)[k] += sum_j table[idx[j] * len + k] * r_j for k < len: the columns P[:, S] (or
+// G[:, S]) of an edit times its residual rows r_j, into planar outputs. Four selected rows
+// at a time, so each output element is loaded and stored once per four rows.
+void accumulate_rows(const double* table, int len, const int* idx, int n, const double* r,
+                     double* __restrict x, double* __restrict y, double* __restrict z) {
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {
+    const double* __restrict p0 = table + std::size_t(idx[j]) * len;
+    const double* __restrict p1 = table + std::size_t(idx[j + 1]) * len;
+    const double* __restrict p2 = table + std::size_t(idx[j + 2]) * len;
+    const double* __restrict p3 = table + std::size_t(idx[j + 3]) * len;
+    const double* q = r + 3 * j;
+    const double x0 = q[0], y0 = q[1], z0 = q[2], x1 = q[3], y1 = q[4], z1 = q[5];
+    const double x2 = q[6], y2 = q[7], z2 = q[8], x3 = q[9], y3 = q[10], z3 = q[11];
+    for (int k = 0; k < len; ++k) {
+      const double a0 = p0[k], a1 = p1[k], a2 = p2[k], a3 = p3[k];
+      x[k] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
+      y[k] += (a0 * y0 + a1 * y1) + (a2 * y2 + a3 * y3);
+      z[k] += (a0 * z0 + a1 * z1) + (a2 * z2 + a3 * z3);
+    }
+  }
+  for (; j < n; ++j) {
+    const double* __restrict p0 = table + std::size_t(idx[j]) * len;
+    const double x0 = r[3 * j], y0 = r[3 * j + 1], z0 = r[3 * j + 2];
+    for (int k = 0; k < len; ++k) {
+      x[k] += p0[k] * x0;
+      y[k] += p0[k] * y0;
+      z[k] += p0[k] * z0;
+    }
+  }
+}
+
 }  // namespace
 
 long fit_factorisations_built() { return g_built; }
@@ -246,37 +279,7 @@ int Fitter::prepare(const double* A, const double* C, const double* origin, int 
 void Fitter::apply(const int* idx, int n, const double* r) {
   const int K = basis_->count, M = basis_->samples;
   const double lambda = f_->lambda;
-  {
-    const double* Pt = f_->Pt.data();
-    double* __restrict ax = a_.data();
-    double* __restrict ay = ax + K;
-    double* __restrict az = ay + K;
-    int j = 0;
-    for (; j + 4 <= n; j += 4) {
-      const double* __restrict p0 = Pt + std::size_t(idx[j]) * K;
-      const double* __restrict p1 = Pt + std::size_t(idx[j + 1]) * K;
-      const double* __restrict p2 = Pt + std::size_t(idx[j + 2]) * K;
-      const double* __restrict p3 = Pt + std::size_t(idx[j + 3]) * K;
-      const double* q = r + 3 * j;
-      const double x0 = q[0], y0 = q[1], z0 = q[2], x1 = q[3], y1 = q[4], z1 = q[5];
-      const double x2 = q[6], y2 = q[7], z2 = q[8], x3 = q[9], y3 = q[10], z3 = q[11];
-      for (int k = 0; k < K; ++k) {
-        const double a0 = p0[k], a1 = p1[k], a2 = p2[k], a3 = p3[k];
-        ax[k] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
-        ay[k] += (a0 * y0 + a1 * y1) + (a2 * y2 + a3 * y3);
-        az[k] += (a0 * z0 + a1 * z1) + (a2 * z2 + a3 * z3);
-      }
-    }
-    for (; j < n; ++j) {
-      const double* __restrict p0 = Pt + std::size_t(idx[j]) * K;
-      const double x0 = r[3 * j], y0 = r[3 * j + 1], z0 = r[3 * j + 2];
-      for (int k = 0; k < K; ++k) {
-        ax[k] += p0[k] * x0;
-        ay[k] += p0[k] * y0;
-        az[k] += p0[k] * z0;
-      }
-    }
-  }
+  accumulate_rows(f_->Pt.data(), K, idx, n, r, a_.data(), a_.data() + K, a_.data() + 2 * K);
   double* __restrict cx = c_.data();
   double* __restrict cy = cx + M;
   double* __restrict cz = cy + M;
@@ -284,31 +287,7 @@ void Fitter::apply(const int* idx, int n, const double* r) {
     const double* G = f_->G.data();
     double* s = rs_.data();
     for (int j = 0; j < 3 * n; ++j) s[j] = -lambda * r[j];
-    int j = 0;
-    for (; j + 4 <= n; j += 4) {
-      const double* __restrict g0 = G + std::size_t(idx[j]) * M;
-      const double* __restrict g1 = G + std::size_t(idx[j + 1]) * M;
-      const double* __restrict g2 = G + std::size_t(idx[j + 2]) * M;
-      const double* __restrict g3 = G + std::size_t(idx[j + 3]) * M;
-      const double* q = s + 3 * j;
-      const double x0 = q[0], y0 = q[1], z0 = q[2], x1 = q[3], y1 = q[4], z1 = q[5];
-      const double x2 = q[6], y2 = q[7], z2 = q[8], x3 = q[9], y3 = q[10], z3 = q[11];
-      for (int i = 0; i < M; ++i) {
-        const double a0 = g0[i], a1 = g1[i], a2 = g2[i], a3 = g3[i];
-        cx[i] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
-        cy[i] += (a0 * y0 + a1 * y1) + (a2 * y2 + a3 * y3);
-        cz[i] += (a0 * z0 + a1 * z1) + (a2 * z2 + a3 * z3);
-      }
-    }
-    for (; j < n; ++j) {
-      const double* __restrict g0 = G + std::size_t(idx[j]) * M;
-      const double x0 = s[3 * j], y0 = s[3 * j + 1], z0 = s[3 * j + 2];
-      for (int i = 0; i < M; ++i) {
-        cx[i] += g0[i] * x0;
-        cy[i] += g0[i] * y0;
-        cz[i] += g0[i] * z0;
-      }
-    }
+    accumulate_rows(G, M, idx, n, s, cx, cy, cz);
   }
   for (int j = 0; j < n; ++j) {  // C_edited = C + r on the selection
     const int i = idx[j];
