@@ -4,6 +4,21 @@
 /** A byte offset into the WebAssembly heap. */
 export type Ptr = number;
 
+/** hh_edit and hh_edit_dense (hedgehog_api.h): one edit applied to a field. */
+type EditFunction = (
+  fitter: number,
+  A: Ptr,
+  C: Ptr,
+  origin: Ptr,
+  op: number,
+  params: Ptr,
+  indices: Ptr,
+  weights: Ptr,
+  selected: number,
+  aOut: Ptr,
+  cOut: Ptr,
+) => number;
+
 export interface HedgehogWasm {
   HEAPF64: Float64Array;
   HEAP32: Int32Array;
@@ -21,32 +36,8 @@ export interface HedgehogWasm {
   _hh_fitter_create(samples: number, degree: number, lambda: number): number;
   _hh_fitter_destroy(fitter: number): void;
   _hh_fitter_prepare(fitter: number): number;
-  _hh_edit(
-    fitter: number,
-    A: Ptr,
-    C: Ptr,
-    origin: Ptr,
-    op: number,
-    params: Ptr,
-    indices: Ptr,
-    weights: Ptr,
-    selected: number,
-    aOut: Ptr,
-    cOut: Ptr,
-  ): number;
-  _hh_edit_dense(
-    fitter: number,
-    A: Ptr,
-    C: Ptr,
-    origin: Ptr,
-    op: number,
-    params: Ptr,
-    indices: Ptr,
-    weights: Ptr,
-    selected: number,
-    aOut: Ptr,
-    cOut: Ptr,
-  ): number;
+  _hh_edit: EditFunction;
+  _hh_edit_dense: EditFunction;
   _hh_fitter_drop_dense_factor(fitter: number): number;
   _hh_fit_arrows(fitter: number, target: Ptr, aOut: Ptr, cOut: Ptr): number;
   _hh_arrows(fitter: number, A: Ptr, cOut: Ptr): number;

@@ -1,6 +1,6 @@
 // The default of every design key (model.md, formats.md): what a missing key takes on load,
 // and the design a new document (or a refused link) starts from.
-import type { Air, Body, Design, InitialState, SimSettings, Vec3 } from './types.js';
+import type { Design } from './types.js';
 
 /** Number K of spherical-harmonic basis functions up to degree N: (N+1)². */
 export function shCount(degree: number): number {
@@ -8,17 +8,10 @@ export function shCount(degree: number): number {
 }
 
 /** The defaults of every key but the coefficient fields, origin and history. */
-export interface DesignDefaults {
-  name: string;
-  degree: number;
-  samples: number;
-  lambda: number;
-  body: Body;
-  air: Air;
-  gravity: Vec3;
-  initial: InitialState;
-  sim: SimSettings;
-}
+export type DesignDefaults = Pick<
+  Design,
+  'name' | 'degree' | 'samples' | 'lambda' | 'body' | 'air' | 'gravity' | 'initial' | 'sim'
+>;
 
 /**
  * Deep-frozen: copy before changing (defaultDesign() and parseDesign() do).
