@@ -29,7 +29,7 @@ export interface UnknownKeys {
  * `op` are meaningful: scale → factor; rotate → axis (unit), angle (rad); set → vector;
  * smooth → strength; reset → none.
  */
-export interface HistoryEntry extends UnknownKeys {
+export interface FieldEdit extends UnknownKeys {
   field: FieldName;
   op: EditOp;
   /** Selected sample indices, distinct, in 0 … samples−1. */
@@ -45,6 +45,27 @@ export interface HistoryEntry extends UnknownKeys {
   strength?: number;
 }
 
+/**
+ * A change of parameters (formats.md "Every change is a history entry"): dotted key paths of
+ * the design (`initial.*`, `air.*`, `sim.*`, `gravity`, `body.mass`, `body.inertia`,
+ * `body.addedMass.*`, `lambda`, `fit.prior`) and their new values, each validated as the
+ * design's own key. `from` (optional, written by Hedgehog) holds the values before the change,
+ * so that the history list reads "drop height 3 → 5 m"; replay ignores it.
+ */
+export interface ParamsEntry extends UnknownKeys {
+  op: 'params';
+  set: Record<string, unknown>;
+  from?: Record<string, unknown>;
+}
+
+/** One entry of a design's history: a field edit or a change of parameters. */
+export type HistoryEntry = FieldEdit | ParamsEntry;
+
+/** Whether a history entry changes parameters (not a field). */
+export function isParamsEntry(entry: HistoryEntry): entry is ParamsEntry {
+  return entry.op === 'params';
+}
+
 export interface Body extends UnknownKeys {
   /** kg, > 0. */
   mass: number;
@@ -53,7 +74,27 @@ export interface Body extends UnknownKeys {
   inertia: number[][];
   /** `"preset:NAME"`, a URL or file name, or null (contact uses the centre of mass). */
   mesh: string | null;
+  /** Added mass of the air the body carries (model.md "Beyond OmniAD"); zeros: none. */
+  addedMass: AddedMass;
+  /** The mesh drawn and used for ground contact is scaled by this (default 1). */
+  meshScale: number;
 }
+
+export interface AddedMass extends UnknownKeys {
+  /** A, body frame, kg: symmetric positive semi-definite 3×3 (rows). */
+  translational: number[][];
+  /** B, body frame, kg·m²: symmetric positive semi-definite 3×3 (rows). */
+  rotational: number[][];
+}
+
+/** Gusty wind (model.md): travelling turbulence of 16 partials, seeded. */
+export interface Gust extends UnknownKeys {
+  /** Integer in [0, 2³²). */
+  seed: number;
+  /** [σ_h, σ_v], m/s, ≥ 0 (0: steady wind). */
+  intensity: [number, number];
+  /** [f_lo, f_hi], Hz, 0 < f_lo < f_hi ≤ 50. */
+  band: [number, number];
 
 export interface Air extends UnknownKeys {
   /** ρ, kg/m³, ≥ 0. */
@@ -62,6 +103,10 @@ export interface Air extends UnknownKeys {
   wind: Vec3;
   /** c_rot per body axis, m⁵, ≥ 0 (0 turns it off). */
   rotationalDrag: Vec3;
+  /** c_R per body axis, m³, ≥ 0 (rotational lift, model.md; 0 turns it off). */
+  rotationalLift: Vec3;
+  /** Gusts on top of the mean wind (intensity 0: steady). */
+  gust: Gust;
 }
 
 export interface InitialState extends UnknownKeys {
@@ -83,6 +128,15 @@ export interface SimSettings extends UnknownKeys {
   fps: number;
   /** Height of the ground plane y = ground, m. */
   ground: number;
+  /** Scene time of the first frame, s, ≥ 0 (the gusts' clock). */
+  start: number;
+}
+
+/** The fit's prior (model.md "A smoother fit"): the paper's (default) or the degree-weighted. */
+export type FitPrior = 'paper' | 'smooth';
+
+export interface FitSettings extends UnknownKeys {
+  prior: FitPrior;
 }
 
 export interface CoefficientField extends UnknownKeys {
@@ -113,6 +167,8 @@ export interface Design extends UnknownKeys {
   gravity: Vec3;
   initial: InitialState;
   sim: SimSettings;
+  /** Absent in a file: the paper's fit. */
+  fit: FitSettings;
   force: CoefficientField;
   torque: CoefficientField;
   origin: Origin;

@@ -1,0 +1,170 @@
+// The simulation input, defined once: every field of the packed parameter block the core's
+// hh_simulate reads, in order, with its design key path, default and allowed range. The C
+// header wasm-core/src/bindings/sim_layout.h is generated from this table
+// (`npm run gen:layout`, checked by tests/unit/sim-layout.test.ts), so that C++ validation,
+// TypeScript validation, the editor's inputs and the CLI share one set of limits.
+//
+// Ranges are physical: Hedgehog animates light objects falling through air (or water) on
+// Earth-like worlds; the numbers and their reasons are in docs/limits.md.
+
+/** How the components of a field are checked beyond their per-component range. */
+export type FieldCheck =
+  | 'scalar'
+  /** Each component within [min, max]. */
+  | 'vector'
+  /** The vector's length within [min, max]; components unbounded otherwise. */
+  | 'norm'
+  /** A unit quaternion (length within 1e−6 of 1 in the core; normalised by the design reader). */
+  | 'quaternion'
+  /** A symmetric positive definite 3×3 tensor, principal values in [min, max]. */
+  | 'spd'
+  /** A symmetric positive semi-definite 3×3 tensor, principal values in [0, max]. */
+  | 'psd'
+  /** An integer in [min, max]. */
+  | 'integer'
+  /** Two numbers, 0 < lo < hi ≤ max (a frequency band). */
+  | 'band';
+
+export interface LayoutField {
+  /** The design's dotted key path (formats.md). */
+  key: string;
+  /** The C identifier stem (HH_P_<NAME>). */
+  name: string;
+  /** Number of doubles. */
+  length: number;
+  check: FieldCheck;
+  min: number;
+  max: number;
+  /** Whether min itself is allowed (a closed lower bound). */
+  minInclusive: boolean;
+  unit: string;
+  /** The default of model.md / formats.md, one value per component. */
+  defaults: readonly number[];
+}
+
+function field(
+  key: string,
+  name: string,
+  length: number,
+  check: FieldCheck,
+  [min, max]: [number, number],
+  unit: string,
+  defaults: number[],
+  minInclusive = true,
+): LayoutField {
+  return { key, name, length, check, min, max, minInclusive, unit, defaults };
+}
+
+const zeros = (n: number) => new Array<number>(n).fill(0);
+const eye = (scale: number) => [scale, 0, 0, 0, scale * 2, 0, 0, 0, scale];
+
+/** The packed block, in order (offsets follow from the lengths). */
+export const SIM_FIELDS: readonly LayoutField[] = Object.freeze([
+  field('body.mass', 'MASS', 1, 'scalar', [1e-7, 1e3], 'kg', [0.0021]),
+  field('body.inertia', 'INERTIA', 9, 'spd', [1e-18, 1e3], 'kg m^2', eye(1e-6)),
+  field('air.density', 'DENSITY', 1, 'scalar', [0, 1500], 'kg/m^3', [1.225]),
+  field('air.wind', 'WIND', 3, 'norm', [0, 100], 'm/s', zeros(3)),
+  field('air.rotationalDrag', 'ROTATIONAL_DRAG', 3, 'vector', [0, 1e3], 'm^5', zeros(3)),
+  field('gravity', 'GRAVITY', 3, 'norm', [0, 100], 'm/s^2', [0, -9.81, 0]),
+  field('initial.position', 'POSITION', 3, 'vector', [-1e5, 1e5], 'm', [0, 2, 0]),
+  field('initial.orientation', 'ORIENTATION', 4, 'quaternion', [1, 1], '', [0, 0, 0, 1]),
+  field('initial.velocity', 'VELOCITY', 3, 'norm', [0, 1e3], 'm/s', zeros(3)),
+  field('initial.angularVelocity', 'ANGULAR_VELOCITY', 3, 'norm', [0, 1e4], 'rad/s', zeros(3)),
+  field('sim.duration', 'DURATION', 1, 'scalar', [0, 3600], 's', [10], false),
+  field('sim.dt', 'DT', 1, 'scalar', [1e-6, 0.1], 's', [0.001]),
+  field('sim.fps', 'FPS', 1, 'scalar', [0, 1000], '1/s', [60], false),
+  field('sim.ground', 'GROUND', 1, 'scalar', [-1e5, 1e5], 'm', [0]),
+  field('body.addedMass.translational', 'ADDED_MASS', 9, 'psd', [0, 1e3], 'kg', zeros(9)),
+  field('body.addedMass.rotational', 'ADDED_INERTIA', 9, 'psd', [0, 1e3], 'kg m^2', zeros(9)),
+  field('air.rotationalLift', 'ROTATIONAL_LIFT', 3, 'vector', [0, 1e3], 'm^3', zeros(3)),
+  field('air.gust.seed', 'GUST_SEED', 1, 'integer', [0, 4294967295], '', [0]),
+  field('air.gust.intensity', 'GUST_INTENSITY', 2, 'vector', [0, 50], 'm/s', zeros(2)),
+  field('air.gust.band', 'GUST_BAND', 2, 'band', [0, 50], 'Hz', [0.05, 2]),
+  field('sim.start', 'START', 1, 'scalar', [0, 1e6], 's', [0]),
+]);
+
+/** Offset of each field in the block, by key path. */
+export const SIM_OFFSETS: Readonly<Record<string, number>> = Object.freeze(
+  Object.fromEntries(
+    SIM_FIELDS.map((f, i) => [f.key, SIM_FIELDS.slice(0, i).reduce((n, g) => n + g.length, 0)]),
+  ),
+);
+
+/** Doubles in the block (HH_SIM_PARAMS). */
+export const SIM_PARAM_COUNT = SIM_FIELDS.reduce((n, f) => n + f.length, 0);
+
+/** The field of a key path, or undefined. */
+export function layoutField(key: string): LayoutField | undefined {
+  return SIM_FIELDS.find((f) => f.key === key);
+}
+
+/** The range a field allows, as a message says it: "in [1e-07, 1000] kg". */
+export function rangeText(f: LayoutField): string {
+  const unit = f.unit ? ` ${f.unit}` : '';
+  const open = f.minInclusive ? '[' : '(';
+  switch (f.check) {
+    case 'norm':
+      return `of length at most ${f.max}${unit}`;
+    case 'spd':
+      return `symmetric positive definite, principal values in [${f.min}, ${f.max}]${unit}`;
+    case 'psd':
+      return `symmetric positive semi-definite, principal values at most ${f.max}${unit}`;
+    case 'band':
+      return `0 < low < high <= ${f.max}${unit}`;
+    case 'integer':
+      return `an integer in [${f.min}, ${f.max}]`;
+    case 'quaternion':
+      return 'a unit quaternion';
+    default:
+      return `in ${open}${f.min}, ${f.max}]${unit}`;
+  }
+}
+
+/** The C header's text (generated; tests compare it with the committed file). */
+export function renderCHeader(): string {
+  const lines = [
+    '// GENERATED by `npm run gen:layout` from web/design/sim-layout.ts: do not edit.',
+    '// The packed simulation input of hh_simulate: offset, length, allowed range and default',
+    '// of every field, and the key path a message names.',
+    '#pragma once',
+    '',
+    'enum hh_sim_param {',
+  ];
+  for (const f of SIM_FIELDS) lines.push(`  HH_P_${f.name} = ${SIM_OFFSETS[f.key]},`);
+  lines.push(`  HH_SIM_PARAMS = ${SIM_PARAM_COUNT}`, '};', '');
+  lines.push('enum hh_param_check {');
+  const checks: FieldCheck[] = [
+    'scalar',
+    'vector',
+    'norm',
+    'quaternion',
+    'spd',
+    'psd',
+    'integer',
+    'band',
+  ];
+  checks.forEach((c, i) => lines.push(`  HH_CHECK_${c.toUpperCase()} = ${i},`));
+  lines.push('};', '');
+  lines.push('#ifdef __cplusplus', 'struct hh_param_field {');
+  lines.push('  const char* key;', '  int offset;', '  int length;', '  int check;');
+  lines.push('  double min;', '  double max;', '  int min_inclusive;', '  const char* unit;');
+  lines.push('};', '');
+  lines.push(`constexpr int HH_SIM_FIELD_COUNT = ${SIM_FIELDS.length};`);
+  lines.push('constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {');
+  for (const f of SIM_FIELDS) {
+    lines.push(
+      `    {"${f.key}", HH_P_${f.name}, ${f.length}, HH_CHECK_${f.check.toUpperCase()}, ` +
+        `${cNumber(f.min)}, ${cNumber(f.max)}, ${f.minInclusive ? 1 : 0}, "${f.unit}"},`,
+    );
+  }
+  lines.push('};', '');
+  lines.push('constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {');
+  for (const f of SIM_FIELDS) lines.push(`    ${f.defaults.map(cNumber).join(', ')},  // ${f.key}`);
+  lines.push('};', '#endif', '');
+  return lines.join('\n');
+}
+
+function cNumber(x: number): string {
+  const text = String(x);
+  return /[.e]/.test(text) ? text : `${text}.0`;
+}
