@@ -95,6 +95,7 @@ export interface Gust extends UnknownKeys {
   intensity: [number, number];
   /** [f_lo, f_hi], Hz, 0 < f_lo < f_hi ≤ 50. */
   band: [number, number];
+}
 
 export interface Air extends UnknownKeys {
   /** ρ, kg/m³, ≥ 0. */
