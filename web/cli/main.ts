@@ -9,6 +9,8 @@ import { benchCommand } from './bench.js';
 import { importCommand } from './import-command.js';
 import { editCommand, evalCommand, presetCommand, simulateCommand } from './commands.js';
 import { linkCommand } from './link-command.js';
+import { ensembleCommand } from './ensemble-command.js';
+import { statsCommand } from './stats-command.js';
 
 const USAGE = `usage: hedgehog <command> [options]
   preset NAME [-o design.json]          a preset's design (--list lists them)
@@ -19,6 +21,9 @@ const USAGE = `usage: hedgehog <command> [options]
                                         the falling motion
   import MESH [--scale S] [--up y|z] [--material auto|thin|solid] [--density D]
        [-o design.json]                 a design from an OBJ, STL or glTF/GLB mesh
+  stats design.json                     the fall's motion statistics
+  ensemble design.json [--count 32] [--seed 1] [--tilt 10] [--spin 0] [--throw 0]
+                                        falls from perturbed starts
   link design.json [--base URL]         the design's share link
   link --decode LINK [-o design.json]   the design a share link holds
   bench [--json]                        benchmark figures (targets.md)
@@ -32,6 +37,8 @@ const COMMANDS = {
   link: linkCommand,
   import: importCommand,
   bench: benchCommand,
+  stats: statsCommand,
+  ensemble: ensembleCommand,
 } as const;
 
 function isBadInput(error: unknown): boolean {

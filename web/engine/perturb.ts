@@ -1,0 +1,68 @@
+// Perturbed starts of a design, for the many-worlds ensemble (formats.md "New commands"; the
+// scene's variation uses the same words): the design's orientation tilted by up to `tilt`
+// degrees about a random horizontal axis, angular velocity changed by up to `spin` rad/s per
+// body axis, and a horizontal throw of up to `throw` m/s. Built on the design's `initial`
+// values (not on the packed simulation parameters), so it does not depend on their layout.
+import type { InitialState, Quat, Vec3 } from '../design/types.js';
+import { seededRandom } from './ensemble.js';
+
+export interface StartSpread {
+  /** Largest tilt, degrees. */
+  tilt: number;
+  /** Largest change of each body-frame angular velocity component, rad/s. */
+  spin: number;
+  /** Largest horizontal throw speed, m/s. */
+  throw: number;
+}
+
+/** Hamilton product a ⊗ b of [x, y, z, w] quaternions (b first, then a). */
+function multiply(a: Quat, b: Quat): Quat {
+  const [ax, ay, az, aw] = a;
+  const [bx, by, bz, bw] = b;
+  return [
+    aw * bx + ax * bw + ay * bz - az * by,
+    aw * by - ax * bz + ay * bw + az * bx,
+    aw * bz + ax * by - ay * bx + az * bw,
+    aw * bw - ax * bx - ay * by - az * bz,
+  ];
+}
+
+/**
+ * `count` starts: the first is `initial` itself, start i ≥ 1 is drawn from mulberry32
+ * (`seededRandom` of engine/ensemble.ts) seeded with `seed`, seven uniform numbers u₁…u₇ per
+ * start, always all seven in this order whatever the spread (so that start i's tilt does not
+ * change when only the spin or the throw spread does):
+ * - tilt angle (2u₁ − 1)·tilt about the horizontal axis (cos h, 0, sin h), h = 2π·u₂, applied
+ *   in the world frame (t ⊗ q), as engine/ensemble.ts tilts the packed starts;
+ * - ω_a += (2u − 1)·spin for the body axes x, y, z (u₃, u₄, u₅);
+ * - velocity += r·(cos φ, 0, sin φ), r = throw·√u₆ (uniform over the disk of radius
+ *   `throw`), φ = 2π·u₇.
+ */
+export function perturbedStarts(
+  initial: InitialState,
+  count: number,
+  seed: number,
+  spread: StartSpread,
+): InitialState[] {
+  const next = seededRandom(seed);
+  const starts: InitialState[] = [structuredClone(initial)];
+  for (let i = 1; i < count; i++) {
+    const angle = ((next() * 2 - 1) * spread.tilt * Math.PI) / 180;
+    const heading = next() * 2 * Math.PI;
+    const s = Math.sin(angle / 2);
+    const tilt: Quat = [Math.cos(heading) * s, 0, Math.sin(heading) * s, Math.cos(angle / 2)];
+    const angularVelocity = initial.angularVelocity.map(
+      (w) => w + (next() * 2 - 1) * spread.spin,
+    ) as Vec3;
+    const r = spread.throw * Math.sqrt(next());
+    const phi = next() * 2 * Math.PI;
+    const [vx, vy, vz] = initial.velocity;
+    starts.push({
+      ...structuredClone(initial),
+      orientation: multiply(tilt, initial.orientation),
+      velocity: [vx + r * Math.cos(phi), vy, vz + r * Math.sin(phi)],
+      angularVelocity,
+    });
+  }
+  return starts;
+}
