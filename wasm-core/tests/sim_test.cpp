@@ -25,32 +25,26 @@ namespace {
 
 using Vec = std::vector<double>;
 
-// Offsets into the HH_SIM_PARAMS array (hedgehog_api.h).
-enum {
-  kMass = 0, kInertia = 1, kDensity = 10, kWind = 11, kRotDrag = 14, kGravity = 17,
-  kPosition = 20, kOrientation = 23, kVelocity = 27, kOmega = 30, kDuration = 33, kDt = 34,
-  kFps = 35, kGround = 36
-};
 // Offsets into one frame.
 enum { kT = 0, kP = 1, kQ = 4, kV = 8, kW = 11, kD = 14, kF = 17, kTau = 20 };
 
 const double kC1 = std::sqrt(3.0 / (4.0 * M_PI));  // Y_1,m = kC1 * (y, z, x)
 
 struct Design {
-  Vec params = Vec(HH_SIM_PARAMS, 0.0);
+  Vec params = Vec(HH_SIM_DEFAULTS, HH_SIM_DEFAULTS + HH_SIM_PARAMS);
   int degree = 2;
   Vec force, torque, vertices;
 
   Design() {
-    set(kMass, {0.01});
-    set(kInertia, {1e-5, 0, 0, 0, 2e-5, 0, 0, 0, 3e-5});
-    set(kDensity, {1.225});
-    set(kGravity, {0, -9.81, 0});
-    set(kPosition, {0, 100, 0});
-    set(kOrientation, {0, 0, 0, 1});
-    set(kDuration, {2});
-    set(kDt, {1e-3});
-    set(kFps, {60});
+    set(HH_P_MASS, {0.01});
+    set(HH_P_INERTIA, {1e-5, 0, 0, 0, 2e-5, 0, 0, 0, 3e-5});
+    set(HH_P_DENSITY, {1.225});
+    set(HH_P_GRAVITY, {0, -9.81, 0});
+    set(HH_P_POSITION, {0, 100, 0});
+    set(HH_P_ORIENTATION, {0, 0, 0, 1});
+    set(HH_P_DURATION, {2});
+    set(HH_P_DT, {1e-3});
+    set(HH_P_FPS, {60});
     set_degree(2);
   }
   void set(int at, std::initializer_list<double> values) {
@@ -76,7 +70,7 @@ struct Run {
 
 Run simulate_design(const Design& d, int mode = HH_SIM_EXACT) {
   Run r;
-  const int max = hh_sim_max_frames(d.params[kDuration], d.params[kFps]);
+  const int max = hh_sim_max_frames(d.params[HH_P_DURATION], d.params[HH_P_FPS]);
   REQUIRE(max > 0);
   r.frames.assign(std::size_t(max) * HH_FRAME_VALUES, 0.0);
   const int n = int(d.vertices.size() / 3);
@@ -92,7 +86,7 @@ Run simulate_design(const Design& d, int mode = HH_SIM_EXACT) {
 Vec3 vec3(const double* p) { return Vec3(p[0], p[1], p[2]); }
 Quat quat(const double* p) { return Quat(p[0], p[1], p[2], p[3]); }
 Mat3 inertia_of(const Design& d) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d.params.data() + kInertia);
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d.params.data() + HH_P_INERTIA);
 }
 
 // A field of all degrees with the spectrum of a fitted shape: smooth drag k d plus random
@@ -119,7 +113,7 @@ using hedgehog_test::json_numbers;
 
 TEST_CASE("sim: a body with no aerodynamic field falls as a free parabola") {
   Design d;
-  d.set(kVelocity, {1, 2, -0.5});
+  d.set(HH_P_VELOCITY, {1, 2, -0.5});
   const Run r = simulate_design(d);
   CHECK(r.end == HH_END_DURATION);
   CHECK(r.count == 121);
@@ -140,9 +134,9 @@ TEST_CASE("sim: isotropic drag reaches the analytic terminal speed sqrt(2mg/(rho
     d.set_degree(30);  // FAST uses the direction table at this degree
     const double k = 0.01, m = 0.01;
     d.isotropic_drag(k);
-    d.set(kDuration, {10});
-    d.set(kPosition, {0, 1000, 0});
-    d.set(kOmega, {3, -1, 2});
+    d.set(HH_P_DURATION, {10});
+    d.set(HH_P_POSITION, {0, 1000, 0});
+    d.set(HH_P_ANGULAR_VELOCITY, {3, -1, 2});
     const Run r = simulate_design(d, mode);
     CAPTURE(mode);
     REQUIRE(r.end == HH_END_DURATION);
@@ -160,13 +154,13 @@ TEST_CASE("sim: the isotropic-fall vector (scipy DOP853) is reproduced to 1e-6 m
   Design d;
   d.set_degree(int(json_numbers(text, "degree")[0]));
   const Vec inertia = json_numbers(text, "inertia");
-  std::copy(inertia.begin(), inertia.end(), d.params.begin() + kInertia);
+  std::copy(inertia.begin(), inertia.end(), d.params.begin() + HH_P_INERTIA);
   const std::pair<int, const char*> keys[] = {
-      {kMass, "mass"},         {kDensity, "density"},    {kWind, "wind"},
-      {kRotDrag, "rotationalDrag"}, {kGravity, "gravity"}, {kPosition, "position"},
-      {kOrientation, "orientation"}, {kVelocity, "velocity"}, {kOmega, "angularVelocity"},
-      {kDuration, "duration"}, {kDt, "dt"},              {kFps, "fps"},
-      {kGround, "ground"}};
+      {HH_P_MASS, "mass"},         {HH_P_DENSITY, "density"},    {HH_P_WIND, "wind"},
+      {HH_P_ROTATIONAL_DRAG, "rotationalDrag"}, {HH_P_GRAVITY, "gravity"}, {HH_P_POSITION, "position"},
+      {HH_P_ORIENTATION, "orientation"}, {HH_P_VELOCITY, "velocity"}, {HH_P_ANGULAR_VELOCITY, "angularVelocity"},
+      {HH_P_DURATION, "duration"}, {HH_P_DT, "dt"},              {HH_P_FPS, "fps"},
+      {HH_P_GROUND, "ground"}};
   for (const auto& [at, key] : keys) {
     const Vec v = json_numbers(text, key);
     std::copy(v.begin(), v.end(), d.params.begin() + at);
@@ -183,7 +177,7 @@ TEST_CASE("sim: the isotropic-fall vector (scipy DOP853) is reproduced to 1e-6 m
     CHECK(r.end == HH_END_DURATION);
     double worst_position = 0, worst_orientation = 0;
     for (std::size_t s = 0; s < states.size(); s += 8) {
-      const int i = int(std::lround(states[s] * d.params[kFps]));
+      const int i = int(std::lround(states[s] * d.params[HH_P_FPS]));
       REQUIRE(i < r.count);
       const double* f = r.frame(i);
       CHECK(f[kT] == doctest::Approx(states[s]).epsilon(1e-15));
@@ -199,10 +193,10 @@ TEST_CASE("sim: the isotropic-fall vector (scipy DOP853) is reproduced to 1e-6 m
 TEST_CASE("sim: a spinning body with pure rotational drag spins down as 1 / (1 + t / t0)") {
   // About a principal axis: I w' = -1/2 rho c w^2, so w(t) = w0 / (1 + rho c w0 t / (2 I)).
   Design d;
-  d.set(kGravity, {0, 0, 0});
-  d.set(kRotDrag, {0, 0, 4e-6});
-  d.set(kOmega, {0, 0, 20});
-  d.set(kDuration, {5});
+  d.set(HH_P_GRAVITY, {0, 0, 0});
+  d.set(HH_P_ROTATIONAL_DRAG, {0, 0, 4e-6});
+  d.set(HH_P_ANGULAR_VELOCITY, {0, 0, 20});
+  d.set(HH_P_DURATION, {5});
   const Run r = simulate_design(d);
   const double i3 = 3e-5, c = 4e-6, w0 = 20;
   double worst = 0, previous = w0 + 1;
@@ -223,10 +217,10 @@ TEST_CASE("sim: a torque-free asymmetric body conserves angular momentum and ene
   // A full (non-diagonal) inertia tensor: diag(1, 2, 3.5) 1e-5 in a rotated frame.
   const Mat3 rot = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const Mat3 inertia = rot * Vec3(1e-5, 2e-5, 3.5e-5).asDiagonal() * rot.transpose();
-  for (int i = 0; i < 9; ++i) d.params[kInertia + i] = inertia(i / 3, i % 3);
-  d.set(kGravity, {0, 0, 0});
-  d.set(kOmega, {4, 6, -3});
-  d.set(kDuration, {10});
+  for (int i = 0; i < 9; ++i) d.params[HH_P_INERTIA + i] = inertia(i / 3, i % 3);
+  d.set(HH_P_GRAVITY, {0, 0, 0});
+  d.set(HH_P_ANGULAR_VELOCITY, {4, 6, -3});
+  d.set(HH_P_DURATION, {10});
   const Run r = simulate_design(d);
   REQUIRE(r.end == HH_END_DURATION);
   const auto momentum = [&](const double* f) {
@@ -254,10 +248,10 @@ TEST_CASE("sim: the fall ends at the ground contact with the lowest vertex at y 
   d.set_degree(30);
   d.isotropic_drag(0.01);
   d.torque[3 * 2 + 0] = 1e-5;  // some torque so that the box tumbles
-  d.set(kPosition, {0, 3, 0});
-  d.set(kOmega, {2, 5, -1});
-  d.set(kGround, {0.5});
-  d.set(kDuration, {10});
+  d.set(HH_P_POSITION, {0, 3, 0});
+  d.set(HH_P_ANGULAR_VELOCITY, {2, 5, -1});
+  d.set(HH_P_GROUND, {0.5});
+  d.set(HH_P_DURATION, {10});
   d.vertices = {-0.1, -0.05, -0.2, 0.1, -0.05, -0.2, -0.1, 0.05, -0.2, 0.1, 0.05, -0.2,
                 -0.1, -0.05, 0.2,  0.1, -0.05, 0.2,  -0.1, 0.05, 0.2,  0.1, 0.05, 0.2};
   const auto lowest = [&](const double* f) {
@@ -283,8 +277,8 @@ TEST_CASE("sim: the fall ends at the ground contact with the lowest vertex at y 
 
 TEST_CASE("sim: without a mesh the centre of mass lands at the free-fall time sqrt(2 h / g)") {
   Design d;
-  d.set(kPosition, {0, 2, 0});
-  d.set(kGround, {-0.5});
+  d.set(HH_P_POSITION, {0, 2, 0});
+  d.set(HH_P_GROUND, {-0.5});
   const Run r = simulate_design(d);
   REQUIRE(r.end == HH_END_GROUND);
   CHECK(r.last()[kT] == doctest::Approx(std::sqrt(2 * 2.5 / 9.81)).epsilon(1e-10));
@@ -294,7 +288,7 @@ TEST_CASE("sim: without a mesh the centre of mass lands at the free-fall time sq
 
 TEST_CASE("sim: a body that starts at or below the ground gives one frame, ended at the ground") {
   Design d;
-  d.set(kPosition, {0, -1, 0});
+  d.set(HH_P_POSITION, {0, -1, 0});
   const Run r = simulate_design(d);
   CHECK(r.end == HH_END_GROUND);
   CHECK(r.count == 1);
@@ -341,12 +335,12 @@ TEST_CASE("sim: the fast path matches a 1e-5 s exact run within 1 mm and 0.001 o
   // EXACT at 1e-5 s (the definition integrated much more finely).
   Design d;
   detailed_fields(d, 30, 0.01, 2e-5, 5);
-  d.set(kDuration, {1});
-  d.set(kOrientation, {0.2, 0.1, 0.0, 0.9746794344808963});
-  d.set(kOmega, {4, -6, 3});
-  d.set(kRotDrag, {1e-7, 1e-7, 1e-7});
+  d.set(HH_P_DURATION, {1});
+  d.set(HH_P_ORIENTATION, {0.2, 0.1, 0.0, 0.9746794344808963});
+  d.set(HH_P_ANGULAR_VELOCITY, {4, -6, 3});
+  d.set(HH_P_ROTATIONAL_DRAG, {1e-7, 1e-7, 1e-7});
   const Run fast = simulate_design(d, HH_SIM_FAST);
-  d.set(kDt, {1e-5});
+  d.set(HH_P_DT, {1e-5});
   const Run exact = simulate_design(d, HH_SIM_EXACT);
   REQUIRE(fast.end == HH_END_DURATION);
   REQUIRE(exact.end == HH_END_DURATION);
@@ -412,10 +406,10 @@ TEST_CASE("sim: the step count keeps frames exactly on steps") {
   // fps 100 and 50 with dt = 1 ms both step by exactly 1 ms: the states they share agree.
   Design d;
   detailed_fields(d, 6, 0.01, 1e-5, 2);
-  d.set(kOmega, {1, 2, 3});
-  d.set(kFps, {100});
+  d.set(HH_P_ANGULAR_VELOCITY, {1, 2, 3});
+  d.set(HH_P_FPS, {100});
   const Run r100 = simulate_design(d);
-  d.set(kFps, {50});
+  d.set(HH_P_FPS, {50});
   const Run r50 = simulate_design(d);
   REQUIRE(r100.count == 201);
   REQUIRE(r50.count == 101);
@@ -431,11 +425,11 @@ TEST_CASE("sim: each frame holds its state's loads, and at rest the wind directi
   Design d;
   d.isotropic_drag(0.01);
   d.torque[3 * 0 + 2] = 2e-4;  // c_T = (0, 0, 2e-4 Y_00): a constant torque coefficient
-  d.set(kRotDrag, {1e-6, 2e-6, 3e-6});
-  d.set(kWind, {1, 0, 0.5});
-  d.set(kOrientation, {0, 0, std::sin(0.3), std::cos(0.3)});
-  d.set(kOmega, {1, -2, 0.5});
-  d.set(kVelocity, {1, 0, 0.5});  // moving with the wind: no air speed at t = 0
+  d.set(HH_P_ROTATIONAL_DRAG, {1e-6, 2e-6, 3e-6});
+  d.set(HH_P_WIND, {1, 0, 0.5});
+  d.set(HH_P_ORIENTATION, {0, 0, std::sin(0.3), std::cos(0.3)});
+  d.set(HH_P_ANGULAR_VELOCITY, {1, -2, 0.5});
+  d.set(HH_P_VELOCITY, {1, 0, 0.5});  // moving with the wind: no air speed at t = 0
   const Run r = simulate_design(d);
   {
     const double* f = r.frame(0);
@@ -462,7 +456,7 @@ TEST_CASE("sim: FAST gives the same frames for the same fields, whatever ran bef
   Design a, b;
   detailed_fields(a, 20, 0.01, 1e-5, 8);
   detailed_fields(b, 20, 0.01, 1e-5, 9);
-  a.set(kOmega, {2, 1, 3});
+  a.set(HH_P_ANGULAR_VELOCITY, {2, 1, 3});
   b.params = a.params;
   const Run first = simulate_design(a, HH_SIM_FAST);
   const Run other = simulate_design(b, HH_SIM_FAST);
@@ -474,7 +468,8 @@ TEST_CASE("sim: FAST gives the same frames for the same fields, whatever ran bef
 
 TEST_CASE("sim: hh_sim_max_frames counts the frames of a run and refuses bad timing") {
   CHECK(hh_sim_max_frames(10, 60) == 601);
-  CHECK(hh_sim_max_frames(0, 60) == 1);
+  CHECK(hh_sim_max_frames(1e-3, 60) == 1);
+  CHECK(hh_sim_max_frames(0, 60) == 0);  // sim.duration is in (0, 3600] s
   CHECK(hh_sim_max_frames(1.01, 60) == 61);
   CHECK(hh_sim_max_frames(-1, 60) == 0);
   CHECK(hh_sim_max_frames(1, 0) == 0);
@@ -489,28 +484,28 @@ TEST_CASE("sim: bad inputs are refused with a message naming them, and nothing i
     void (*change)(Design&);
   };
   const Case cases[] = {
-      {"mass", [](Design& d) { d.params[kMass] = 0; }},
-      {"mass", [](Design& d) { d.params[kMass] = NAN; }},
-      {"body.inertia: not symmetric", [](Design& d) { d.params[kInertia + 1] = 1e-6; }},
-      {"body.inertia: not positive definite", [](Design& d) { d.params[kInertia + 8] = -3e-5; }},
-      {"body.inertia: not positive definite",
-       [](Design& d) { std::fill(d.params.begin() + kInertia, d.params.begin() + 10, 0.0); }},
-      {"air.density", [](Design& d) { d.params[kDensity] = -1; }},
-      {"air.wind", [](Design& d) { d.params[kWind + 2] = INFINITY; }},
-      {"air.rotationalDrag", [](Design& d) { d.params[kRotDrag] = -1e-6; }},
-      {"gravity", [](Design& d) { d.params[kGravity] = NAN; }},
-      {"initial.orientation", [](Design& d) { d.params[kOrientation + 3] = 2; }},
-      {"initial.velocity", [](Design& d) { d.params[kVelocity] = 2e3; }},
-      {"initial.angularVelocity", [](Design& d) { d.params[kOmega] = NAN; }},
-      {"sim.duration", [](Design& d) { d.params[kDuration] = -1; }},
-      {"sim.duration", [](Design& d) { d.params[kDuration] = 1e5; }},
-      {"sim.dt", [](Design& d) { d.params[kDt] = 0; }},
-      {"sim.fps", [](Design& d) { d.params[kFps] = 0; }},
-      {"sim.ground", [](Design& d) { d.params[kGround] = NAN; }},
+      {"mass", [](Design& d) { d.params[HH_P_MASS] = 0; }},
+      {"mass", [](Design& d) { d.params[HH_P_MASS] = NAN; }},
+      {"body.inertia: [1e-05, 1e-06, 0, 0, 2e-05, 0, 0, 0, 3e-05] is not symmetric", [](Design& d) { d.params[HH_P_INERTIA + 1] = 1e-6; }},
+      {"body.inertia: principal values", [](Design& d) { d.params[HH_P_INERTIA + 8] = -3e-5; }},
+      {"body.inertia: principal values",
+       [](Design& d) { std::fill_n(d.params.begin() + HH_P_INERTIA, 9, 0.0); }},
+      {"air.density", [](Design& d) { d.params[HH_P_DENSITY] = -1; }},
+      {"air.wind", [](Design& d) { d.params[HH_P_WIND + 2] = INFINITY; }},
+      {"air.rotationalDrag", [](Design& d) { d.params[HH_P_ROTATIONAL_DRAG] = -1e-6; }},
+      {"gravity", [](Design& d) { d.params[HH_P_GRAVITY] = NAN; }},
+      {"initial.orientation", [](Design& d) { d.params[HH_P_ORIENTATION + 3] = 2; }},
+      {"initial.velocity", [](Design& d) { d.params[HH_P_VELOCITY] = 2e3; }},
+      {"initial.angularVelocity", [](Design& d) { d.params[HH_P_ANGULAR_VELOCITY] = NAN; }},
+      {"sim.duration", [](Design& d) { d.params[HH_P_DURATION] = -1; }},
+      {"sim.duration", [](Design& d) { d.params[HH_P_DURATION] = 1e5; }},
+      {"sim.dt", [](Design& d) { d.params[HH_P_DT] = 0; }},
+      {"sim.fps", [](Design& d) { d.params[HH_P_FPS] = 0; }},
+      {"sim.ground", [](Design& d) { d.params[HH_P_GROUND] = NAN; }},
       {"sim.dt: more than 1e8 steps",
-       [](Design& d) { d.params[kDuration] = 3600, d.params[kDt] = 1e-5; }},
-      {"body.inertia: not positive definite",  // a thin rod: no moment about its axis
-       [](Design& d) { d.params[kInertia] = 1e-20; }},
+       [](Design& d) { d.params[HH_P_DURATION] = 3600, d.params[HH_P_DT] = 1e-5; }},
+      {"body.inertia: principal values",  // a thin rod: no moment about its axis
+       [](Design& d) { d.params[HH_P_INERTIA] = 1e-20; }},
       {"force.coefficients", [](Design& d) { d.force[5] = NAN; }},
       {"torque.coefficients", [](Design& d) { d.torque[0] = INFINITY; }},
       {"vertices", [](Design& d) { d.vertices = {0, 0, NAN}; }},
@@ -524,7 +519,8 @@ TEST_CASE("sim: bad inputs are refused with a message naming them, and nothing i
                                    n ? d.vertices.data() : nullptr, n, mode, frames.data(),
                                    buffer < 0 ? max : buffer, &count, &end);
     CAPTURE(what);
-    CAPTURE(hh_last_error());
+    const std::string message = hh_last_error();
+    CAPTURE(message);
     CHECK(status == HH_BAD_ARGUMENT);
     CHECK(std::string(hh_last_error()).find(what) != std::string::npos);
     CHECK(count == -5);

@@ -1,4 +1,4 @@
-// hh_last_error and the helpers every binding uses to report bad input.
+// hh_last_error, hh_last_run_note and the helpers every binding uses to report bad input.
 #include "bindings/api_errors.h"
 
 #include <cmath>
@@ -9,7 +9,13 @@ std::string& last_error() {
   static std::string message;
   return message;
 }
+std::string& run_note() {
+  static std::string note;
+  return note;
+}
 }  // namespace
+
+void set_run_note(const std::string& note) { run_note() = note; }
 
 int fail(int status, const std::string& message) {
   last_error() = message;
@@ -25,3 +31,4 @@ bool all_finite(const double* values, long n) {
 }  // namespace hedgehog
 
 extern "C" const char* hh_last_error(void) { return hedgehog::last_error().c_str(); }
+extern "C" const char* hh_last_run_note(void) { return hedgehog::run_note().c_str(); }

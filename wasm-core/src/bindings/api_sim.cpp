@@ -1,14 +1,14 @@
-// C API over the simulation: hh_sim_max_frames and hh_simulate (layout in hedgehog_api.h).
-// Everything is validated before anything is written. HH_SIM_FAST evaluates the fields from
+// C API over the simulation: hh_sim_max_frames, hh_simulate and hh_last_run_note (layout in
+// sim_layout.h). Everything is validated (param_checks.h) before anything is written. HH_SIM_FAST evaluates the fields from
 // a lazily filled direction table (sim/field_table.h) that is kept between calls while the
 // fields stay the same, so that an ensemble of falls or a replay reuses its nodes.
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
 #include "bindings/api_errors.h"
+#include "bindings/param_checks.h"
 #include "sim/field_table.h"
 #include "sim/simulation.h"
 
@@ -21,77 +21,64 @@ static_assert(kFrameValues == HH_FRAME_VALUES, "frame layout matches the API");
 
 namespace {
 constexpr int kMaxDegree = 60;
-constexpr double kMaxDuration = 3600;  // s
-constexpr double kMaxFps = 10000;
-constexpr double kMinDt = 1e-7;       // s
-constexpr double kMaxSteps = 1e8;     // per run
+constexpr double kMaxSteps = 1e8;  // per run: frames x steps per frame
 // Up to this degree the exact sum (K = 36 terms) costs no more than the table's interpolation
 // (about 80 ns in WebAssembly): FAST uses it.
 constexpr int kExactUpToDegree = 5;
-constexpr double kSymmetryTol = 1e-9;       // relative to the largest inertia entry
-constexpr double kMinInertiaRatio = 1e-12;  // smallest / largest principal moment
 
-int check_timing(double duration, double fps) {
-  if (!std::isfinite(duration) || duration < 0 || duration > kMaxDuration)
-    return fail(HH_BAD_ARGUMENT, "sim.duration: must be in [0, 3600] s");
-  if (!std::isfinite(fps) || fps <= 0 || fps > kMaxFps)
-    return fail(HH_BAD_ARGUMENT, "sim.fps: must be in (0, 10000]");
+Vec3 vec3_at(const double* p, int at) { return Vec3(p[at], p[at + 1], p[at + 2]); }
+Mat3 mat3_at(const double* p, int at) {
+  const Mat3 m = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(p + at);
+  return 0.5 * (m + m.transpose());  // symmetric to 1e-9 relative once validated
+}
+
+// sim.duration and sim.fps, the two fields hh_sim_max_frames needs, checked by their rules.
+int check_timing(const double* p) {
+  for (const char* key : {"sim.duration", "sim.fps"})
+    if (int s = check_sim_field(*sim_field(key), p)) return s;
   return HH_OK;
 }
 
-// Validates params and fills the body, the initial state and the run settings.
+// Validates params (every field by its rule in HH_SIM_FIELDS, then the step count) and
+// fills the body, the initial state and the run settings.
 int read_params(const double* p, BodyParams& body, State& y, RunSettings& run) {
-  static const char* names[] = {"body.mass", "body.inertia", "air.density", "air.wind",
-                                "air.rotationalDrag", "gravity", "initial.position",
-                                "initial.orientation", "initial.velocity",
-                                "initial.angularVelocity", "sim.duration", "sim.dt", "sim.fps",
-                                "sim.ground"};
-  static const int starts[] = {0, 1, 10, 11, 14, 17, 20, 23, 27, 30, 33, 34, 35, 36, 37};
-  for (int i = 0; i < 14; ++i)
-    if (!all_finite(p + starts[i], starts[i + 1] - starts[i]))
-      return fail(HH_BAD_ARGUMENT, std::string(names[i]) + ": not finite");
-
-  if (p[0] <= 0) return fail(HH_BAD_ARGUMENT, "body.mass: must be > 0");
-  const Mat3 inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(p + 1);
-  const double scale = inertia.cwiseAbs().maxCoeff();
-  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > kSymmetryTol * scale)
-    return fail(HH_BAD_ARGUMENT, "body.inertia: not symmetric");
-  body.inertia = 0.5 * (inertia + inertia.transpose());
-  // Positive definite, and not so close to singular that I^-1 would be meaningless.
-  const Vec3 eig = Eigen::SelfAdjointEigenSolver<Mat3>(body.inertia, Eigen::EigenvaluesOnly)
-                       .eigenvalues();  // ascending
-  if (!(eig[0] > kMinInertiaRatio * eig[2]))
-    return fail(HH_BAD_ARGUMENT, "body.inertia: not positive definite");
-  body.inertia_inv = body.inertia.inverse();
-  body.mass = p[0];
-  if (p[10] < 0) return fail(HH_BAD_ARGUMENT, "air.density: must be >= 0");
-  body.density = p[10];
-  body.wind = Vec3(p[11], p[12], p[13]);
-  body.rotational_drag = Vec3(p[14], p[15], p[16]);
-  if (body.rotational_drag.minCoeff() < 0)
-    return fail(HH_BAD_ARGUMENT, "air.rotationalDrag: must be >= 0");
-  body.gravity = Vec3(p[17], p[18], p[19]);
-
-  y.x = Vec3(p[20], p[21], p[22]);
-  y.q = Quat(p[23], p[24], p[25], p[26]);
-  if (std::abs(y.q.norm() - 1) > 1e-6)
-    return fail(HH_BAD_ARGUMENT, "initial.orientation: not a unit quaternion");
-  y.q /= y.q.norm();
-  y.v = Vec3(p[27], p[28], p[29]);
-  if (y.v.norm() > kMaxSpeed)
-    return fail(HH_BAD_ARGUMENT, "initial.velocity: faster than 1e3 m/s");
-  y.w = Vec3(p[30], p[31], p[32]);
-
-  if (int s = check_timing(p[33], p[35])) return s;
-  run.duration = p[33];
-  run.fps = p[35];
-  run.dt = p[34];
-  if (run.dt < kMinDt || run.dt > 1) return fail(HH_BAD_ARGUMENT, "sim.dt: must be in [1e-7, 1] s");
-  const double steps =
-      double(frame_intervals(run.duration, run.fps)) * steps_per_frame(run.fps, run.dt);
+  if (int s = check_sim_fields(p)) return s;
+  const double steps = double(frame_intervals(p[HH_P_DURATION], p[HH_P_FPS])) *
+                       double(steps_per_frame(p[HH_P_FPS], p[HH_P_DT]));
   if (steps > kMaxSteps)
-    return fail(HH_BAD_ARGUMENT, "sim.dt: more than 1e8 steps in sim.duration");
-  run.ground = p[36];
+    return fail(HH_BAD_ARGUMENT, "sim.dt: more than 1e8 steps in sim.duration (" +
+                                     number_text(steps) + " steps of sim.dt at sim.fps)");
+
+  body.mass = p[HH_P_MASS];
+  body.inertia = mat3_at(p, HH_P_INERTIA);
+  body.density = p[HH_P_DENSITY];
+  body.wind = vec3_at(p, HH_P_WIND);
+  body.rotational_drag = vec3_at(p, HH_P_ROTATIONAL_DRAG);
+  body.gravity = vec3_at(p, HH_P_GRAVITY);
+  body.added_mass = mat3_at(p, HH_P_ADDED_MASS);
+  body.added_inertia = mat3_at(p, HH_P_ADDED_INERTIA);
+  body.rotational_lift = vec3_at(p, HH_P_ROTATIONAL_LIFT);
+  GustParams gust;
+  gust.seed = std::uint64_t(p[HH_P_GUST_SEED]);
+  gust.sigma_h = p[HH_P_GUST_INTENSITY];
+  gust.sigma_v = p[HH_P_GUST_INTENSITY + 1];
+  gust.f_lo = p[HH_P_GUST_BAND];
+  gust.f_hi = p[HH_P_GUST_BAND + 1];
+  gust.start = p[HH_P_START];
+  body.gust = GustField(body.wind, gust);
+  prepare_body(body);
+
+  y.x = vec3_at(p, HH_P_POSITION);
+  y.q = Quat(p[HH_P_ORIENTATION], p[HH_P_ORIENTATION + 1], p[HH_P_ORIENTATION + 2],
+             p[HH_P_ORIENTATION + 3]);
+  y.q /= y.q.norm();
+  y.v = vec3_at(p, HH_P_VELOCITY);
+  y.w = vec3_at(p, HH_P_ANGULAR_VELOCITY);
+
+  run.duration = p[HH_P_DURATION];
+  run.dt = p[HH_P_DT];
+  run.fps = p[HH_P_FPS];
+  run.ground = p[HH_P_GROUND];
   return HH_OK;
 }
 
@@ -107,7 +94,10 @@ FieldTable& table_for(int degree, const double* force, const double* torque) {
 extern "C" {
 
 int hh_sim_max_frames(double duration, double fps) {
-  if (check_timing(duration, fps)) return 0;
+  double p[HH_SIM_PARAMS] = {};
+  p[HH_P_DURATION] = duration;
+  p[HH_P_FPS] = fps;
+  if (check_timing(p)) return 0;
   return int(frame_intervals(duration, fps) + 1);
 }
 
@@ -149,6 +139,7 @@ int hh_simulate(const double* params, int degree, const double* force_coeffs,
   }
   *frame_count = result.frames;
   *end = int(result.end);
+  set_run_note(divergence_note(result));
   return HH_OK;
 }
 

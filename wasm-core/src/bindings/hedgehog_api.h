@@ -4,6 +4,8 @@
 // Shapes: K = (N+1)^2 coefficient rows of 3, M sample rows of 3, n direction rows of 3.
 #pragma once
 
+#include "bindings/sim_layout.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -67,13 +69,10 @@ int hh_fit_arrows(int fitter, const double* target_arrows, double* A_out, double
 // C = Y A for the fitter's samples.
 int hh_arrows(int fitter, const double* A, double* C_out);
 
-// --- simulation (OmniAD loads, rotational drag, RK4, ground contact) ------------------------
-// params layout (HH_SIM_PARAMS doubles):
-//   [0] mass, [1..10) inertia 3x3 row-major, [10] air density, [11..14) wind,
-//   [14..17) rotational drag c_rot, [17..20) gravity, [20..23) position,
-//   [23..27) orientation quaternion x y z w, [27..30) velocity, [30..33) angular velocity
-//   (body frame), [33] duration, [34] dt, [35] fps, [36] ground height.
-enum { HH_SIM_PARAMS = 37, HH_FRAME_VALUES = 23 };
+// --- simulation (OmniAD loads, added mass, rotational lift and drag, gusts, RK4, ground) ----
+// params: HH_SIM_PARAMS doubles laid out as sim_layout.h says (generated from
+// web/design/sim-layout.ts: offsets HH_P_*, and per field its key path, range and default).
+enum { HH_FRAME_VALUES = 23 };
 // One frame is HH_FRAME_VALUES doubles, in the CSV order of formats.md:
 //   t, px py pz, qx qy qz qw, vx vy vz, wx wy wz, dx dy dz, fx fy fz (world), tx ty tz (body).
 enum hh_sim_end { HH_END_DURATION = 0, HH_END_GROUND = 1, HH_END_DIVERGED = 2 };
@@ -85,6 +84,9 @@ int hh_sim_max_frames(double duration, double fps);
 int hh_simulate(const double* params, int degree, const double* force_coeffs,
                 const double* torque_coeffs, const double* vertices, int n_vertices, int mode,
                 double* frames, int max_frames, int* frame_count, int* end);
+// After hh_simulate: "" when the run ended at its duration or the ground, else why it
+// diverged, e.g. "diverged at t = 1.25 s: speed 1.002e+03 m/s above 1e3 m/s".
+const char* hh_last_run_note(void);
 
 // --- presets from geometry -------------------------------------------------------------------
 // Mass properties of a triangle mesh (n_tris x 3 vertex indices). thin != 0: a shell of
@@ -99,7 +101,6 @@ int hh_mass_properties(const double* vertices, int n_vertices, const int* triang
 int hh_sample_mesh_fields(const double* vertices, int n_vertices, const int* triangles,
                           int n_tris, int closed, int samples, double* force, double* torque,
                           double* rotational_drag);
-
 #ifdef __cplusplus
 }
 #endif

@@ -25,11 +25,11 @@ double LowestPoint::operator()(const State& y) const {
   return y.x[1] + low;
 }
 
-double contact_time(const BodyParams& body, const State& y, const State& k1, double h,
+double contact_time(const BodyParams& body, double t, const State& y, const State& k1, double h,
                     double gap_at_h, const LowestPoint& lowest, double ground, double tol,
                     CoefficientFields& fields) {
   auto gap = [&](double tau) {
-    return lowest(rk4_step(body, y, k1, tau, fields)) - ground;
+    return lowest(rk4_step(body, t, y, k1, tau, fields)) - ground;
   };
   // Bracket [lo, hi] with gap(lo) > 0 >= gap(hi); flo, fhi are the values the secant uses
   // (Illinois: the value of an end kept twice in a row is halved).

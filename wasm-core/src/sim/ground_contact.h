@@ -24,8 +24,8 @@ class LowestPoint {
 
 // tau in (0, h] with lowest(step(tau)) = ground to tol, given lowest(y) > ground and
 // gap_at_h = lowest(step(h)) - ground <= 0, where step(tau) is the RK4 step of size tau from
-// y with rate k1.
-double contact_time(const BodyParams& body, const State& y, const State& k1, double h,
+// y at time t with rate k1.
+double contact_time(const BodyParams& body, double t, const State& y, const State& k1, double h,
                     double gap_at_h, const LowestPoint& lowest, double ground, double tol,
                     CoefficientFields& fields);
 

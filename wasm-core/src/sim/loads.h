@@ -1,7 +1,12 @@
-// The OmniAD loads of model.md ("Loads"), at one state of the body:
-//   u = wind - v (world),  u_b = R(q)^T u,  s = |u_b|,  d = u_b / s
-//   f_b = 1/2 rho s^2 c_F(d),  f = R(q) f_b (world),   tau_b = 1/2 rho s^2 c_T(d) (body)
-//   where s < 1e-9: f = tau_b = 0 (the field is not evaluated)
+// The aerodynamic loads of model.md ("Loads" and "Beyond OmniAD"), at time t and one state
+// of the body:
+//   w = w(t, x) (gust.h; the steady wind where there are no gusts), u = w - v (world),
+//   u_b = R(q)^T u,  s = |u_b|,  d = u_b / s
+//   f_b = 1/2 rho s^2 c_F(d),   tau_b = 1/2 rho s^2 c_T(d) (body)
+//   where s < 1e-9: f_b = tau_b = 0 (the field is not evaluated)
+//   rotational lift, body frame: f_R = 1/2 rho (c_R o omega) x V with V = -u_b (the body's
+//     velocity relative to the air), added to f_b (only where c_R != 0, so that c_R = 0 is
+//     today's model bit for bit);  f = R(q) (f_b + f_R) (world)
 //   rotational drag, body axis i: tau_rot,i = -1/2 rho |omega| c_rot,i omega_i
 // The torque returned (and written to the trajectory) is the whole aerodynamic torque
 // tau_b + tau_rot, body frame. The direction returned where s < 1e-9 is the one the air
@@ -16,13 +21,17 @@ namespace hedgehog {
 constexpr double kMinAirSpeed = 1e-9;  // m/s: below it the aerodynamic loads are 0
 
 struct Loads {
-  Vec3 force = Vec3::Zero();      // aerodynamic force, world frame
+  Vec3 force = Vec3::Zero();      // aerodynamic force f, world frame
   Vec3 torque = Vec3::Zero();     // tau_b + tau_rot, body frame
   Vec3 direction = Vec3::Zero();  // d, body frame
+  // What the added-mass equations need besides the loads:
+  Vec3 force_body = Vec3::Zero();  // f_b + f_R, body frame
+  Vec3 air_body = Vec3::Zero();    // u_b = -V, body frame
+  Vec3 wind_rate = Vec3::Zero();   // dw/dt along the motion, world
 };
 
-// r = R(q) (passed in because the caller needs it too).
-Loads aerodynamic_loads(const BodyParams& body, const State& y, const Mat3& r,
+// r = R(q) (passed in because the caller needs it too); t in s since the first frame.
+Loads aerodynamic_loads(const BodyParams& body, double t, const State& y, const Mat3& r,
                         CoefficientFields& fields);
 
 }  // namespace hedgehog

@@ -1,9 +1,14 @@
-// The falling body of model.md ("Rigid-body motion"): its constant parameters and its state.
+// The falling body of model.md ("Rigid-body motion" and "Beyond OmniAD"): its constant
+// parameters and its state.
 //   state y = (x, v, q, omega): centre of mass position and velocity (world), orientation
 //   q = [x, y, z, w] (body -> world), angular velocity omega (body frame).
 // A time derivative of the state has the same shape (dq/dt is a 4-vector).
+// The parameters beyond OmniAD (added mass A, B, rotational lift c_R, gusts) are all zero
+// by default, which is exactly the OmniAD model. prepare_body() forms what the equations of
+// motion use from them (the inverses of m 1 + A and of I + B); call it after setting them.
 #pragma once
 
+#include "sim/gust.h"
 #include "sim/quaternion.h"
 
 namespace hedgehog {
@@ -16,7 +21,27 @@ struct BodyParams {
   Vec3 wind = Vec3::Zero();             // world, m/s
   Vec3 rotational_drag = Vec3::Zero();  // c_rot per body axis, m^5
   Vec3 gravity = Vec3(0, -9.81, 0);     // world, m/s^2
+  Mat3 added_mass = Mat3::Zero();       // A, translational added mass, body frame, kg
+  Mat3 added_inertia = Mat3::Zero();    // B, rotational added mass, body frame, kg m^2
+  Vec3 rotational_lift = Vec3::Zero();  // c_R per body axis, m^3
+  GustField gust;                       // the wind w(t, x) about the mean `wind`
+
+  // Formed by prepare_body (the defaults match the defaults above):
+  bool kirchhoff = false;                     // A != 0: the added-mass translational equation
+  Mat3 moving_inertia = Mat3::Identity();      // I + B
+  Mat3 moving_inertia_inv = Mat3::Identity();  // (I + B)^-1
+  Mat3 moving_mass_inv = Mat3::Identity();     // (m 1 + A)^-1, used where kirchhoff
 };
+
+// Fills the derived members of body from mass, inertia, added_mass and added_inertia.
+// With B = 0, I + B is I bit for bit, so (I + B)^-1 is today's I^-1.
+inline void prepare_body(BodyParams& body) {
+  body.inertia_inv = body.inertia.inverse();
+  body.moving_inertia = body.inertia + body.added_inertia;
+  body.moving_inertia_inv = body.moving_inertia.inverse();
+  body.kirchhoff = !body.added_mass.isZero(0);
+  body.moving_mass_inv = (body.mass * Mat3::Identity() + body.added_mass).inverse();
+}
 
 struct State {
   Vec3 x = Vec3::Zero();

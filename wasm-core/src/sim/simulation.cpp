@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/ground_contact.h"
 
@@ -18,16 +19,22 @@ long frame_intervals(double duration, double fps) {
 
 namespace {
 
-bool state_ok(const State& y) {
-  return y.x.allFinite() && y.v.allFinite() && y.q.allFinite() && y.w.allFinite() &&
-         y.v.norm() <= kMaxSpeed;
+Divergence state_check(const State& y) {
+  if (!(y.x.allFinite() && y.v.allFinite() && y.q.allFinite() && y.w.allFinite()))
+    return Divergence::kNonFiniteState;
+  return y.v.norm() <= kMaxSpeed ? Divergence::kNone : Divergence::kTooFast;
 }
 
-// Writes one frame (formats.md order); false (and nothing written) if a value is not finite.
-bool write_frame(double t, const State& y, const Loads& l, double* out) {
-  if (!state_ok(y) || !l.force.allFinite() || !l.torque.allFinite() ||
-      !l.direction.allFinite())
-    return false;
+Divergence frame_check(const State& y, const Loads& l) {
+  const Divergence d = state_check(y);
+  if (d != Divergence::kNone) return d;
+  if (!l.force.allFinite() || !l.torque.allFinite() || !l.direction.allFinite())
+    return Divergence::kNonFiniteLoads;
+  return Divergence::kNone;
+}
+
+// Writes one frame (formats.md order) of a state that passed frame_check.
+void write_frame(double t, const State& y, const Loads& l, double* out) {
   out[0] = t;
   const auto put = [&](int at, const auto& v) {
     for (int i = 0; i < int(v.size()); ++i) out[at + i] = v[i];
@@ -39,7 +46,6 @@ bool write_frame(double t, const State& y, const Loads& l, double* out) {
   put(14, l.direction);
   put(17, l.force);
   put(20, l.torque);
-  return true;
 }
 
 }  // namespace
@@ -52,9 +58,18 @@ RunResult simulate(const BodyParams& body, const State& initial, const RunSettin
   const LowestPoint lowest(run.vertices, run.vertex_count);
 
   RunResult result;
+  const auto diverged = [&](Divergence why, double t, const State& y) {
+    result.why = why;
+    result.diverged_at = t;
+    result.speed = y.v.norm();
+  };
   const auto emit = [&](double t, const State& y, const Loads& l) {
-    if (!write_frame(t, y, l, frames + std::size_t(result.frames) * kFrameValues))
+    const Divergence why = frame_check(y, l);
+    if (why != Divergence::kNone) {
+      diverged(why, t, y);
       return false;
+    }
+    write_frame(t, y, l, frames + std::size_t(result.frames) * kFrameValues);
     ++result.frames;
     return true;
   };
@@ -65,7 +80,7 @@ RunResult simulate(const BodyParams& body, const State& initial, const RunSettin
 
   State y = initial;
   Loads loads;
-  State k1 = state_rate(body, y, fields, &loads);
+  State k1 = state_rate(body, 0, y, fields, &loads);
   if (lowest(y) <= run.ground)
     return finish(emit(0, y, loads) ? RunEnd::kGround : RunEnd::kDiverged);
 
@@ -75,25 +90,53 @@ RunResult simulate(const BodyParams& body, const State& initial, const RunSettin
     if (!emit(tk, y, loads)) return finish(RunEnd::kDiverged);
     if (k == last) return finish(RunEnd::kDuration);
     for (long s = 0; s < n; ++s) {
-      if (s > 0) k1 = state_rate(body, y, fields);
-      const State next = rk4_step(body, y, k1, h, fields);
-      if (!state_ok(next)) return finish(RunEnd::kDiverged);
+      const double t = tk + double(s) * h;
+      if (s > 0) k1 = state_rate(body, t, y, fields);
+      const State next = rk4_step(body, t, y, k1, h, fields);
+      const Divergence why = state_check(next);
+      if (why != Divergence::kNone) {
+        diverged(why, t + h, next);
+        return finish(RunEnd::kDiverged);
+      }
       if (lowest.may_touch(next, run.ground)) {
         const double gap = lowest(next) - run.ground;
         if (gap <= 0) {
-          const double tau = contact_time(body, y, k1, h, gap, lowest, run.ground,
+          const double tau = contact_time(body, t, y, k1, h, gap, lowest, run.ground,
                                           kContactTol, fields);
-          const State at = tau == h ? next : rk4_step(body, y, k1, tau, fields);
+          const State at = tau == h ? next : rk4_step(body, t, y, k1, tau, fields);
           Loads contact;
-          state_rate(body, at, fields, &contact);
-          return finish(emit(tk + double(s) * h + tau, at, contact) ? RunEnd::kGround
-                                                                     : RunEnd::kDiverged);
+          state_rate(body, t + tau, at, fields, &contact);
+          return finish(emit(t + tau, at, contact) ? RunEnd::kGround : RunEnd::kDiverged);
         }
       }
       y = next;
     }
-    k1 = state_rate(body, y, fields, &loads);
+    k1 = state_rate(body, double(k + 1) / run.fps, y, fields, &loads);
   }
+}
+
+std::string divergence_note(const RunResult& result) {
+  if (result.end != RunEnd::kDiverged) return "";
+  char text[160];
+  const char* what = "";
+  switch (result.why) {
+    case Divergence::kNonFiniteState:
+      what = "a non-finite state (position, velocity, orientation or angular velocity)";
+      break;
+    case Divergence::kTooFast:
+      std::snprintf(text, sizeof text, "speed %.4g m/s above 1e3 m/s", result.speed);
+      what = text;
+      break;
+    case Divergence::kNonFiniteLoads:
+      what = "non-finite aerodynamic loads (the coefficient fields gave NaN or infinity)";
+      break;
+    case Divergence::kNone:
+      what = "unknown";
+      break;
+  }
+  char note[320];
+  std::snprintf(note, sizeof note, "diverged at t = %.6g s: %s", result.diverged_at, what);
+  return note;
 }
 
 }  // namespace hedgehog

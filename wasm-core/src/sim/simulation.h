@@ -5,7 +5,10 @@
 //   Ends: `duration` at the last frame time; `ground` when the lowest point (the lowest
 //   body-frame vertex taken to world, x + R(q) p, or the centre of mass without vertices)
 //   reaches y = ground; `diverged` when a step gives a non-finite value or a speed above
-//   1e3 m/s, or a frame's loads are not finite (the frames before it are kept).
+//   1e3 m/s, or a frame's loads are not finite (the frames before it are kept); the result
+//   then says which and at what time (divergence_note).
+//   Time: the step from t_k + s h is integrated with the loads at the RK4 stage times
+//   t_k + s h, + h/2, + h (the wind depends on time where there are gusts).
 //   Ground contact within a step [t, t + h] from y: the contact time is the root tau of
 //     g(tau) = lowest(RK4 step of size tau from y) - ground,   g(0) > 0 >= g(h),
 //   found by the Illinois variant of regula falsi (bracketed, superlinear) to
@@ -15,6 +18,8 @@
 //   A contact that begins and ends within one step (a vertex dipping below and back) is
 //   not seen.
 #pragma once
+
+#include <string>
 
 #include "sim/dynamics.h"
 
@@ -35,10 +40,20 @@ struct RunSettings {
   int vertex_count = 0;
 };
 
+// Why a run ended `diverged`.
+enum class Divergence { kNone = 0, kNonFiniteState, kTooFast, kNonFiniteLoads };
+
 struct RunResult {
   int frames = 0;
   RunEnd end = RunEnd::kDuration;
+  Divergence why = Divergence::kNone;
+  double diverged_at = 0;  // s: the time of the first bad state (or frame)
+  double speed = 0;        // m/s at that time, where why is kTooFast
 };
+
+// "" unless the run diverged; else e.g. "diverged at t = 1.234 s: speed 1.2e+03 m/s above
+// 1e3 m/s".
+std::string divergence_note(const RunResult& result);
 
 // n, the steps between two frames.
 long steps_per_frame(double fps, double dt);
