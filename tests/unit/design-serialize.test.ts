@@ -100,6 +100,7 @@ describe('designToJson', () => {
       'gravity',
       'initial',
       'sim',
+      'fit',
       'force',
       'torque',
       'origin',
@@ -109,6 +110,8 @@ describe('designToJson', () => {
     const reordered = Object.fromEntries(Object.entries(design).reverse()) as Design;
     reordered.body = {
       color: '#a33',
+      addedMass: design.body.addedMass,
+      meshScale: design.body.meshScale,
       mesh: design.body.mesh,
       inertia: design.body.inertia,
       mass: design.body.mass,

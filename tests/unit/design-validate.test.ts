@@ -101,7 +101,28 @@ describe('parseDesign fills missing keys with their defaults', () => {
     expect(design.version).toBe(1);
     expect(design.name).toBe('untitled');
     expect(design.lambda).toBe(1);
-    expect(design.air).toEqual({ density: 1.225, wind: [0, 0, 0], rotationalDrag: [0, 0, 0] });
+    expect(design.air).toEqual({
+      density: 1.225,
+      wind: [0, 0, 0],
+      rotationalDrag: [0, 0, 0],
+      rotationalLift: [0, 0, 0],
+      gust: { seed: 0, intensity: [0, 0], band: [0.05, 2] },
+    });
+    expect(design.body.addedMass).toEqual({
+      translational: [
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+      ],
+      rotational: [
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+      ],
+    });
+    expect(design.body.meshScale).toBe(1);
+    expect(design.sim.start).toBe(0);
+    expect(design.fit).toEqual({ prior: 'paper' });
     expect(design.gravity).toEqual([0, -9.81, 0]);
     expect(design.body.mesh).toBeNull();
     expect(design.sim.dt).toBe(0.001);
@@ -327,8 +348,18 @@ describe('parseDesign refuses, naming the key path', () => {
       'origin.force',
     ],
     // the body
-    ['zero mass', withValue('body.mass', 0), 'body.mass: must be positive', 'body.mass'],
-    ['negative mass', withValue('body.mass', -0.002), 'body.mass: must be positive', 'body.mass'],
+    [
+      'zero mass',
+      withValue('body.mass', 0),
+      'body.mass: 0 is out of range, must be in [1e-7, 1000] kg',
+      'body.mass',
+    ],
+    [
+      'negative mass',
+      withValue('body.mass', -0.002),
+      'body.mass: -0.002 is out of range, must be in [1e-7, 1000] kg',
+      'body.mass',
+    ],
     [
       'asymmetric inertia',
       withValue('body.inertia', [
@@ -383,17 +414,22 @@ describe('parseDesign refuses, naming the key path', () => {
     ['degree range', withValue('degree', 61), 'degree: out of range 0..60', 'degree'],
     ['degree integer', withValue('degree', 2.5), 'degree: expected an integer, got 2.5', 'degree'],
     ['samples range', withValue('samples', 0), 'samples: out of range 1..100000', 'samples'],
-    ['negative lambda', withValue('lambda', -1), 'lambda: must be non-negative', 'lambda'],
+    [
+      'negative lambda',
+      withValue('lambda', -1),
+      'lambda: -1 is out of range, must be in [0, 1000000]',
+      'lambda',
+    ],
     [
       'negative density',
       withValue('air.density', -1),
-      'air.density: must be non-negative',
+      'air.density: -1 is out of range, must be in [0, 1500] kg/m^3',
       'air.density',
     ],
     [
       'negative rotational drag',
       withValue('air.rotationalDrag', [0, -1e-7, 0]),
-      'air.rotationalDrag[1]: must be non-negative',
+      'air.rotationalDrag[1]: -1e-7 is out of range, must be in [0, 1000] m^5',
       'air.rotationalDrag[1]',
     ],
     [
@@ -405,27 +441,37 @@ describe('parseDesign refuses, naming the key path', () => {
     [
       'zero duration',
       withValue('sim.duration', 0),
-      'sim.duration: must be in (0, 3600]',
+      'sim.duration: 0 is out of range, must be in (0, 3600] s',
       'sim.duration',
     ],
     [
       'long duration',
       withValue('sim.duration', 3601),
-      'sim.duration: must be in (0, 3600]',
+      'sim.duration: 3601 is out of range, must be in (0, 3600] s',
       'sim.duration',
     ],
-    ['zero fps', withValue('sim.fps', 0), 'sim.fps: must be in (0, 1000]', 'sim.fps'],
-    ['high fps', withValue('sim.fps', 1001), 'sim.fps: must be in (0, 1000]', 'sim.fps'],
+    [
+      'zero fps',
+      withValue('sim.fps', 0),
+      'sim.fps: 0 is out of range, must be in (0, 1000] 1/s',
+      'sim.fps',
+    ],
+    [
+      'high fps',
+      withValue('sim.fps', 1001),
+      'sim.fps: 1001 is out of range, must be in (0, 1000] 1/s',
+      'sim.fps',
+    ],
     [
       'zero dt',
       withValue('sim.dt', 0),
-      'sim.dt: must be positive and at most 1/fps = 0.016666666666666666',
+      'sim.dt: 0 is out of range, must be in [0.000001, 0.1] s',
       'sim.dt',
     ],
     [
-      'dt above 1/fps',
-      withValue('sim.dt', 0.02),
-      'sim.dt: must be positive and at most 1/fps = 0.016666666666666666',
+      'dt above the table (0.1 s)',
+      withValue('sim.dt', 0.2),
+      'sim.dt: 0.2 is out of range, must be in [0.000001, 0.1] s',
       'sim.dt',
     ],
     // origin and history
@@ -453,7 +499,7 @@ describe('parseDesign refuses, naming the key path', () => {
     [
       'unknown operation',
       withValue('history.0.op', 'explode'),
-      'history[0].op: unknown operation "explode"',
+      'history[0].op: unknown operation "explode" (expected scale, rotate, set, smooth, reset or params)',
       'history[0].op',
     ],
     [
@@ -657,13 +703,13 @@ describe('parseEdit', () => {
     [
       'negative lambda',
       edit({ op: 'reset', lambda: -1 }),
-      'edit.lambda: must be non-negative',
+      'edit.lambda: -1 is out of range, must be in [0, 1000000]',
       'edit.lambda',
     ],
     [
       'unknown operation',
       edit({ op: 'explode' }),
-      'edit.op: unknown operation "explode"',
+      'edit.op: unknown operation "explode" (expected scale, rotate, set, smooth, reset or params)',
       'edit.op',
     ],
     [

@@ -42,3 +42,28 @@ export function isPositiveDefinite(m: Matrix3): boolean {
   const p2 = m[2][2] - l20 * l20 - l21 * l21;
   return p2 > floor;
 }
+
+/**
+ * The eigenvalues of the symmetric part of a 3×3 matrix, ascending (closed form: the
+ * trigonometric solution of the characteristic cubic, exact for diagonal matrices).
+ */
+export function symmetricEigenvalues(m: Matrix3): [number, number, number] {
+  const a = m[0][0];
+  const b = m[1][1];
+  const c = m[2][2];
+  const d = (m[0][1] + m[1][0]) / 2;
+  const e = (m[1][2] + m[2][1]) / 2;
+  const f = (m[0][2] + m[2][0]) / 2;
+  const off = d * d + e * e + f * f;
+  if (off === 0) return [a, b, c].sort((x, y) => x - y) as [number, number, number];
+  const q = (a + b + c) / 3;
+  const p = Math.sqrt(((a - q) ** 2 + (b - q) ** 2 + (c - q) ** 2 + 2 * off) / 6);
+  // B = (M − qI) / p; r = det(B) / 2 in [−1, 1].
+  const [ba, bb, bc, bd, be, bf] = [(a - q) / p, (b - q) / p, (c - q) / p, d / p, e / p, f / p];
+  const det = ba * (bb * bc - be * be) - bd * (bd * bc - be * bf) + bf * (bd * be - bb * bf);
+  const r = Math.max(-1, Math.min(1, det / 2));
+  const phi = Math.acos(r) / 3;
+  const largest = q + 2 * p * Math.cos(phi);
+  const smallest = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+  return [smallest, 3 * q - largest - smallest, largest];
+}

@@ -17,20 +17,27 @@ const DESIGN_KEYS: Order = [
   'gravity',
   'initial',
   'sim',
+  'fit',
   'force',
   'torque',
   'origin',
   'history',
 ];
 const SECTION_KEYS: Readonly<Record<string, Order>> = {
-  body: ['mass', 'inertia', 'mesh'],
-  air: ['density', 'wind', 'rotationalDrag'],
+  body: ['mass', 'inertia', 'mesh', 'meshScale', 'addedMass'],
+  air: ['density', 'wind', 'rotationalDrag', 'rotationalLift', 'gust'],
   initial: ['position', 'orientation', 'velocity', 'angularVelocity'],
-  sim: ['duration', 'dt', 'fps', 'ground'],
+  sim: ['duration', 'dt', 'fps', 'ground', 'start'],
+  fit: ['prior'],
   force: ['coefficients'],
   torque: ['coefficients'],
   origin: ['force', 'torque'],
 };
+/** Objects inside a section: section, key, order. */
+const SUBSECTION_KEYS: readonly [string, string, Order][] = [
+  ['body', 'addedMass', ['translational', 'rotational']],
+  ['air', 'gust', ['seed', 'intensity', 'band']],
+];
 const EDIT_KEYS: Order = [
   'field',
   'op',
@@ -42,6 +49,8 @@ const EDIT_KEYS: Order = [
   'angle',
   'vector',
   'strength',
+  'set',
+  'from',
 ];
 
 /**
@@ -53,6 +62,10 @@ export function designToJson(design: Design): string {
   const top = ordered(design, DESIGN_KEYS);
   for (const [key, order] of Object.entries(SECTION_KEYS)) {
     if (isObject(top[key])) top[key] = ordered(top[key], order);
+  }
+  for (const [section, key, order] of SUBSECTION_KEYS) {
+    const holder = top[section];
+    if (isObject(holder) && isObject(holder[key])) holder[key] = ordered(holder[key], order);
   }
   if (Array.isArray(top.history)) {
     top.history = top.history.map((entry: unknown) =>

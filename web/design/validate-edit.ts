@@ -14,8 +14,11 @@ import {
   readObject,
   readString,
   readVec3,
+  setOwn,
+  type JsonObject,
 } from './readers.js';
-import type { EditOp, FieldName, HistoryEntry } from './types.js';
+import { checkParamKey, paramPath, readParamValue } from './params.js';
+import type { EditOp, FieldEdit, FieldName, HistoryEntry, ParamsEntry } from './types.js';
 import { normalisedOrNull } from './unit-vectors.js';
 
 const FIELDS: readonly FieldName[] = ['force', 'torque'];
@@ -29,6 +32,50 @@ const OPS: readonly EditOp[] = ['scale', 'rotate', 'set', 'smooth', 'reset'];
  */
 export function parseEdit(input: unknown, samples: number, path = 'edit', depth = 1): HistoryEntry {
   const source = readObject(input, path);
+  if (own(source, 'op') === 'params') return parseParamsEntry(source, path, depth);
+  return parseFieldEdit(source, samples, path, depth);
+}
+
+/**
+ * A `params` entry (formats.md): `set`, a non-empty object of parameter key paths and their
+ * values, each checked as the design's own key (`history[3].set["body.mass"]: must be …`);
+ * `from`, optional, the values before, checked alike and only for keys of `set`.
+ */
+export function parseParamsEntry(source: JsonObject, path: string, depth: number): ParamsEntry {
+  const at = (key: string): string => keyPath(path, key);
+  const readValues = (value: unknown, where: string): Record<string, unknown> => {
+    const object = readObject(value, where);
+    const out: Record<string, unknown> = {};
+    for (const key of Object.keys(object)) {
+      checkParamKey(key, paramPath(where, key));
+      if (object[key] === undefined) continue;
+      setOwn(out, key, readParamValue(key, object[key], paramPath(where, key)));
+    }
+    return out;
+  };
+  const setValue = own(source, 'set');
+  if (setValue === undefined) fail(at('set'), 'required: the parameters this entry sets');
+  const set = readValues(setValue, at('set'));
+  if (Object.keys(set).length === 0) fail(at('set'), 'must set at least one parameter');
+  const entry: ParamsEntry = { op: 'params', set };
+  const fromValue = own(source, 'from');
+  if (fromValue !== undefined) {
+    const from = readValues(fromValue, at('from'));
+    for (const key of Object.keys(from)) {
+      if (!Object.hasOwn(set, key)) fail(paramPath(at('from'), key), 'not set by this entry');
+    }
+    entry.from = from;
+  }
+  copyUnknownKeys(source, new Set(Object.keys(entry)), entry, path, depth);
+  return entry;
+}
+
+function parseFieldEdit(
+  source: JsonObject,
+  samples: number,
+  path: string,
+  depth: number,
+): FieldEdit {
   const at = (key: string): string => keyPath(path, key);
   const required = (key: string, detail: string): unknown => {
     const value = own(source, key);
@@ -44,7 +91,7 @@ export function parseEdit(input: unknown, samples: number, path = 'edit', depth 
 
   const opName = readString(required('op', `required: one of ${OPS.join(', ')}`), at('op'));
   if (!(OPS as readonly string[]).includes(opName)) {
-    fail(at('op'), `unknown operation "${opName}"`);
+    fail(at('op'), `unknown operation "${opName}" (expected ${OPS.join(', ')} or params)`);
   }
   const op = opName as EditOp;
 
@@ -53,14 +100,14 @@ export function parseEdit(input: unknown, samples: number, path = 'edit', depth 
     at('indices'),
     samples,
   );
-  const entry: HistoryEntry = { field, op, indices };
+  const entry: FieldEdit = { field, op, indices };
 
   const weights = own(source, 'weights');
   if (weights !== undefined) entry.weights = readWeights(weights, at('weights'), indices.length);
 
   const lambda = own(source, 'lambda');
   if (lambda !== undefined) {
-    entry.lambda = readNumberWhere(lambda, at('lambda'), (x) => x >= 0, 'non-negative');
+    entry.lambda = readParamValue('lambda', lambda, at('lambda')) as number;
   }
 
   const param = (key: string): unknown => required(key, `required by "${op}"`);

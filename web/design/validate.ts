@@ -1,20 +1,22 @@
 // Loading a design (formats.md, format version 1) from untrusted input: every key checked,
 // missing keys given their defaults, unknown keys kept, and InputError naming the key path.
-import { copyDefault, DEFAULTS, zeroCoefficients } from './defaults.js';
-import { isPositiveDefinite, isSymmetric } from './inertia.js';
+import { copyDefault, DEFAULTS, layoutDefault, zeroCoefficients } from './defaults.js';
 import { parseJsonText } from './json-text.js';
+import { readLayoutValue } from './layout-values.js';
 import {
   MAX_DEGREE,
-  MAX_DURATION,
-  MAX_FPS,
+  MAX_MESH_SCALE,
   MAX_SAMPLES,
   MIN_DEGREE,
+  MIN_MESH_SCALE,
   MIN_SAMPLES,
 } from './limits.js';
+import { checkRun, paramPath, paramsOf, paramStates, readParamValue } from './params.js';
 import {
   copyUnknownKeys,
   fail,
   indexPath,
+  isJsonObject,
   type JsonObject,
   keyPath,
   own,
@@ -22,24 +24,27 @@ import {
   readCoefficientRows,
   readInteger,
   readNumber,
-  readNumbers,
   readNumberWhere,
   readObject,
   readString,
-  readVec3,
 } from './readers.js';
+import { layoutField } from './sim-layout.js';
 import type {
+  AddedMass,
   Air,
   Body,
   CoefficientField,
   Design,
+  FitPrior,
+  FitSettings,
+  Gust,
   HistoryEntry,
   InitialState,
   Origin,
-  Quat,
   SimSettings,
+  Vec3,
 } from './types.js';
-import { normalisedOrNull } from './unit-vectors.js';
+import { isParamsEntry } from './types.js';
 import { parseEdit } from './validate-edit.js';
 
 export { parseEdit } from './validate-edit.js';
@@ -78,13 +83,18 @@ export function parseDesign(input: unknown): Design {
   const samples = orDefault(get('samples'), DEFAULTS.samples, (v) =>
     readInteger(v, 'samples', MIN_SAMPLES, MAX_SAMPLES),
   );
-  const lambda = orDefault(get('lambda'), DEFAULTS.lambda, (v) => readNonNegative(v, 'lambda'));
+  const lambda = orDefault(
+    get('lambda'),
+    DEFAULTS.lambda,
+    (v) => readParamValue('lambda', v, 'lambda') as number,
+  );
 
   const body = readBody(get('body'));
   const air = readAir(get('air'));
-  const gravity = orDefault(get('gravity'), DEFAULTS.gravity, (v) => readVec3(v, 'gravity'));
+  const gravity = readSimKey<Vec3>(get, 'gravity');
   const initial = readInitial(get('initial'));
   const sim = readSim(get('sim'));
+  const fit = readFit(get('fit'));
   const force = readField(get('force'), 'force', degree);
   const torque = readField(get('torque'), 'torque', degree);
   const history = readHistory(get('history'), samples);
@@ -102,13 +112,46 @@ export function parseDesign(input: unknown): Design {
     gravity,
     initial,
     sim,
+    fit,
     force,
     torque,
     origin,
     history,
   };
+  checkParamStates(design);
   copyUnknownKeys(source, new Set(Object.keys(design)), design, '', 1);
   return design;
+}
+
+/**
+ * The keys a design that names a preset mesh takes from its preset where they are absent
+ * (the equivalent-ellipsoid added mass and the strip estimate of c_R, model.md): any other
+ * missing key takes its default.
+ */
+export const PRESET_DEFAULT_KEYS: readonly string[] = Object.freeze([
+  'body.addedMass.translational',
+  'body.addedMass.rotational',
+  'air.rotationalLift',
+]);
+
+/**
+ * Which of PRESET_DEFAULT_KEYS a design as given (before parseDesign) lacks, where it names
+ * a preset mesh (`"preset:NAME"`); [] otherwise. Its owner puts the preset's values there.
+ */
+export function presetDefaultedKeys(input: unknown): string[] {
+  if (!isJsonObject(input)) return [];
+  const body = own(input, 'body');
+  if (!isJsonObject(body)) return [];
+  const mesh = own(body, 'mesh');
+  if (typeof mesh !== 'string' || !mesh.startsWith('preset:')) return [];
+  return PRESET_DEFAULT_KEYS.filter((key) => {
+    let at: unknown = input;
+    for (const part of key.split('.')) {
+      if (!isJsonObject(at)) return true;
+      at = own(at, part);
+    }
+    return at === undefined;
+  });
 }
 
 /** parseDesign of JSON text, with too large, too deep or malformed text refused (path ''). */
@@ -126,59 +169,67 @@ function orDefault<T>(value: unknown, fallback: T, read: (value: unknown) => T):
   return value === undefined ? copyDefault(fallback) : read(value);
 }
 
-function readNonNegative(value: unknown, path: string): number {
-  return readNumberWhere(value, path, (x) => x >= 0, 'non-negative');
-}
-
 /** The object at `path`, {} where missing; and a reader of its keys. */
 function readSection(value: unknown, path: string): [JsonObject, (key: string) => unknown] {
   const section = value === undefined ? {} : readObject(value, path);
   return [section, (key) => own(section, key)];
 }
 
+/** A key of the simulation block, read with its SIM_FIELDS check and range (sim-layout.ts). */
+function readSimKey<T>(get: (key: string) => unknown, key: string): T {
+  const f = layoutField(key);
+  if (!f) throw new Error(`sim-layout.ts has no field ${key}`);
+  const value = get(key.slice(key.lastIndexOf('.') + 1));
+  return (value === undefined ? layoutDefault(f) : readLayoutValue(f, value, key)) as T;
+}
+
 function readBody(value: unknown): Body {
   const [source, get] = readSection(value, 'body');
-  const mass = orDefault(get('mass'), DEFAULTS.body.mass, (v) =>
-    readNumberWhere(v, 'body.mass', (x) => x > 0, 'positive'),
-  );
-  const inertia = orDefault(get('inertia'), DEFAULTS.body.inertia, (v) =>
-    readInertia(v, 'body.inertia'),
-  );
   const mesh = orDefault(get('mesh'), DEFAULTS.body.mesh, (v) => {
     if (v === null) return null;
     const text = readString(v, 'body.mesh');
     if (text === '') fail('body.mesh', 'expected a non-empty string or null');
     return text;
   });
-  const body: Body = { mass, inertia, mesh };
+  const [addedSource, getAdded] = readSection(get('addedMass'), 'body.addedMass');
+  const addedMass: AddedMass = {
+    translational: readSimKey(getAdded, 'body.addedMass.translational'),
+    rotational: readSimKey(getAdded, 'body.addedMass.rotational'),
+  };
+  copyUnknownKeys(addedSource, new Set(Object.keys(addedMass)), addedMass, 'body.addedMass', 3);
+  const body: Body = {
+    mass: readSimKey(get, 'body.mass'),
+    inertia: readSimKey(get, 'body.inertia'),
+    mesh,
+    addedMass,
+    meshScale: orDefault(get('meshScale'), DEFAULTS.body.meshScale, (v) =>
+      readNumberWhere(
+        v,
+        'body.meshScale',
+        (x) => x >= MIN_MESH_SCALE && x <= MAX_MESH_SCALE,
+        `in [${MIN_MESH_SCALE}, ${MAX_MESH_SCALE}]`,
+      ),
+    ),
+  };
   copyUnknownKeys(source, new Set(Object.keys(body)), body, 'body', 2);
   return body;
 }
 
-/** A symmetric (to 1e−9 relative) positive definite 3×3 matrix. */
-function readInertia(value: unknown, path: string): number[][] {
-  const rows = readArray(value, path);
-  if (rows.length !== 3) fail(path, `expected 3 rows, got ${rows.length}`);
-  const matrix = rows.map((row, i) => readNumbers(row, indexPath(path, i), 3));
-  if (!isSymmetric(matrix)) fail(path, 'not symmetric');
-  if (!isPositiveDefinite(matrix)) fail(path, 'not positive definite');
-  return matrix;
-}
-
 function readAir(value: unknown): Air {
   const [source, get] = readSection(value, 'air');
+  const [gustSource, getGust] = readSection(get('gust'), 'air.gust');
+  const gust: Gust = {
+    seed: readSimKey(getGust, 'air.gust.seed'),
+    intensity: readSimKey(getGust, 'air.gust.intensity'),
+    band: readSimKey(getGust, 'air.gust.band'),
+  };
+  copyUnknownKeys(gustSource, new Set(Object.keys(gust)), gust, 'air.gust', 3);
   const air: Air = {
-    density: orDefault(get('density'), DEFAULTS.air.density, (v) =>
-      readNonNegative(v, 'air.density'),
-    ),
-    wind: orDefault(get('wind'), DEFAULTS.air.wind, (v) => readVec3(v, 'air.wind')),
-    rotationalDrag: orDefault(get('rotationalDrag'), DEFAULTS.air.rotationalDrag, (v) => {
-      const drag = readVec3(v, 'air.rotationalDrag');
-      drag.forEach((x, i) => {
-        if (x < 0) fail(indexPath('air.rotationalDrag', i), 'must be non-negative');
-      });
-      return drag;
-    }),
+    density: readSimKey(get, 'air.density'),
+    wind: readSimKey(get, 'air.wind'),
+    rotationalDrag: readSimKey(get, 'air.rotationalDrag'),
+    rotationalLift: readSimKey(get, 'air.rotationalLift'),
+    gust,
   };
   copyUnknownKeys(source, new Set(Object.keys(air)), air, 'air', 2);
   return air;
@@ -186,18 +237,11 @@ function readAir(value: unknown): Air {
 
 function readInitial(value: unknown): InitialState {
   const [source, get] = readSection(value, 'initial');
-  const defaults = DEFAULTS.initial;
-  const vec = (key: 'position' | 'velocity' | 'angularVelocity') =>
-    orDefault(get(key), defaults[key], (v) => readVec3(v, `initial.${key}`));
   const initial: InitialState = {
-    position: vec('position'),
-    orientation: orDefault(get('orientation'), defaults.orientation, (v) => {
-      const q = normalisedOrNull(readNumbers(v, 'initial.orientation', 4) as Quat);
-      if (q === null) fail('initial.orientation', 'must not be the zero quaternion');
-      return q;
-    }),
-    velocity: vec('velocity'),
-    angularVelocity: vec('angularVelocity'),
+    position: readSimKey(get, 'initial.position'),
+    orientation: readSimKey(get, 'initial.orientation'),
+    velocity: readSimKey(get, 'initial.velocity'),
+    angularVelocity: readSimKey(get, 'initial.angularVelocity'),
   };
   copyUnknownKeys(source, new Set(Object.keys(initial)), initial, 'initial', 2);
   return initial;
@@ -205,29 +249,46 @@ function readInitial(value: unknown): InitialState {
 
 function readSim(value: unknown): SimSettings {
   const [source, get] = readSection(value, 'sim');
-  const duration = orDefault(get('duration'), DEFAULTS.sim.duration, (v) =>
-    readNumberWhere(
-      v,
-      'sim.duration',
-      (x) => x > 0 && x <= MAX_DURATION,
-      `in (0, ${MAX_DURATION}]`,
-    ),
-  );
-  const fps = orDefault(get('fps'), DEFAULTS.sim.fps, (v) =>
-    readNumberWhere(v, 'sim.fps', (x) => x > 0 && x <= MAX_FPS, `in (0, ${MAX_FPS}]`),
-  );
-  const dt = orDefault(get('dt'), DEFAULTS.sim.dt, (v) =>
-    readNumberWhere(
-      v,
-      'sim.dt',
-      (x) => x > 0 && x <= 1 / fps,
-      `positive and at most 1/fps = ${1 / fps}`,
-    ),
-  );
-  const ground = orDefault(get('ground'), DEFAULTS.sim.ground, (v) => readNumber(v, 'sim.ground'));
-  const sim: SimSettings = { duration, dt, fps, ground };
+  const sim: SimSettings = {
+    duration: readSimKey(get, 'sim.duration'),
+    dt: readSimKey(get, 'sim.dt'),
+    fps: readSimKey(get, 'sim.fps'),
+    ground: readSimKey(get, 'sim.ground'),
+    start: readSimKey(get, 'sim.start'),
+  };
   copyUnknownKeys(source, new Set(Object.keys(sim)), sim, 'sim', 2);
   return sim;
+}
+
+function readFit(value: unknown): FitSettings {
+  const [source, get] = readSection(value, 'fit');
+  const prior = get('prior');
+  const fit: FitSettings = {
+    prior:
+      prior === undefined
+        ? DEFAULTS.fit.prior
+        : (readParamValue('fit.prior', prior, 'fit.prior') as FitPrior),
+  };
+  copyUnknownKeys(source, new Set(Object.keys(fit)), fit, 'fit', 2);
+  return fit;
+}
+
+/**
+ * The parameters along the history, each state checked across keys (the run's step count):
+ * a state after a params entry blames the keys it sets, the state before it its `from`.
+ */
+function checkParamStates(design: Design): void {
+  const end = paramsOf(design);
+  checkRun(end, (key) => key, ['sim.dt', 'sim.duration', 'sim.fps']);
+  const states = paramStates(end, design.history);
+  design.history.forEach((entry, i) => {
+    if (!isParamsEntry(entry)) return;
+    const at = indexPath('history', i);
+    checkRun(states[i + 1], (key) => paramPath(`${at}.set`, key), Object.keys(entry.set));
+    if (entry.from) {
+      checkRun(states[i], (key) => paramPath(`${at}.from`, key), Object.keys(entry.from));
+    }
+  });
 }
 
 function readField(value: unknown, path: string, degree: number): CoefficientField {

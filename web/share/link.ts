@@ -7,8 +7,11 @@ import { InputError } from '../design/errors.js';
 import { parseJsonText } from '../design/json-text.js';
 import { MAX_NESTING } from '../design/limits.js';
 import { isJsonObject } from '../design/readers.js';
-import type { Design, HistoryEntry, Origin } from '../design/types.js';
-import { parseDesign } from '../design/validate.js';
+import { DEFAULTS } from '../design/defaults.js';
+import { valueAt } from '../design/layout-values.js';
+import type { Design, FieldEdit, HistoryEntry, Origin } from '../design/types.js';
+import { isParamsEntry } from '../design/types.js';
+import { parseDesign, PRESET_DEFAULT_KEYS, presetDefaultedKeys } from '../design/validate.js';
 import { isPresetName } from '../engine/preset-library.js';
 import { fromBase64Url, toBase64Url } from './base64url.js';
 
@@ -47,6 +50,11 @@ export interface LinkContent {
   presetOrigin: PresetOrigin | null;
   /** Entries applied (the undo cursor), 0 … design.history.length. */
   cursor: number;
+  /**
+   * Keys of PRESET_DEFAULT_KEYS the link's design does not hold although it names a preset
+   * mesh (a link made before these keys): their preset's values apply (the reader puts them).
+   */
+  presetDefaulted: string[];
 }
 
 export type LinkResult = { ok: true; content: LinkContent } | { ok: false; message: string };
@@ -113,6 +121,7 @@ export function encodeLink(design: Design, options: EncodeOptions = {}): string 
   const body: Record<string, unknown> = { ...design.body };
   delete body.meshData;
   const rest: Record<string, unknown> = structuredClone({ ...design, body });
+  omitNewDefaults(rest, presetNameOf(design) !== null);
   delete rest.history;
   delete (rest.force as Record<string, unknown>).coefficients;
   delete (rest.torque as Record<string, unknown>).coefficients;
@@ -267,8 +276,46 @@ function checkString(text: string, path: string): void {
   }
 }
 
-/** A history entry as a link writes it: [the rest, index deltas, weights?, weight scale?]. */
+/**
+ * Keys added to format version 1 after links were first made (body.addedMass,
+ * body.meshScale, air.rotationalLift, air.gust, sim.start, fit): left out of a link where
+ * they hold their default, so that a design without them gives the link it always gave (and
+ * links stay short). Not where absence means something else: a preset design's added mass
+ * and rotational lift, which a reader would otherwise take from the preset.
+ */
+const NEW_KEYS: readonly string[] = [
+  'body.addedMass',
+  'body.meshScale',
+  'air.rotationalLift',
+  'air.gust',
+  'sim.start',
+  'fit',
+];
+
+function omitNewDefaults(design: Record<string, unknown>, namesPreset: boolean): void {
+  for (const key of NEW_KEYS) {
+    const presetDefaulted = PRESET_DEFAULT_KEYS.some((k) => k === key || k.startsWith(`${key}.`));
+    if (namesPreset && presetDefaulted) continue;
+    const dot = key.lastIndexOf('.');
+    const holder = dot < 0 ? design : valueAt(design, key.slice(0, dot));
+    const name = key.slice(dot + 1);
+    if (!isJsonObject(holder) || !Object.hasOwn(holder, name)) continue;
+    if (JSON.stringify(holder[name]) === JSON.stringify(valueAt(DEFAULTS, key))) {
+      delete holder[name];
+    }
+  }
+}
+
+/**
+ * A history entry as a link writes it: a field edit as [the rest, index deltas, weights?,
+ * weight scale?]; a params entry as [the entry] (it has no indices).
+ */
 function packEntry(entry: HistoryEntry): unknown[] {
+  if (isParamsEntry(entry)) return [structuredClone(entry)];
+  return packFieldEdit(entry);
+}
+
+function packFieldEdit(entry: FieldEdit): unknown[] {
   const rest: Record<string, unknown> = { ...entry };
   delete rest.indices;
   delete rest.weights;
@@ -281,6 +328,13 @@ function packEntry(entry: HistoryEntry): unknown[] {
 }
 
 function unpackEntry(value: unknown, path: string): Record<string, unknown> {
+  if (Array.isArray(value) && value.length === 1) {
+    const [entry] = value as unknown[];
+    if (!isJsonObject(entry) || entry.op !== 'params') {
+      throw InputError.at(`${path}[0]`, 'expected a params entry');
+    }
+    return entry;
+  }
   if (!Array.isArray(value) || value.length < 2 || value.length > 4) {
     throw InputError.at(path, 'expected [edit, index deltas, weights?, scale?]');
   }
@@ -379,6 +433,7 @@ function readPayload(payload: unknown): LinkContent {
     }
     draft[field] = { ...(section ?? {}), coefficients: originSource[field] ?? zeroRows(degree) };
   }
+  const presetDefaulted = presetDefaultedKeys(draft);
   const design = parseDesign(draft);
 
   let cursor = design.history.length;
@@ -389,7 +444,7 @@ function readPayload(payload: unknown): LinkContent {
     }
     cursor = c;
   }
-  return { design, presetOrigin, cursor };
+  return { design, presetOrigin, cursor, presetDefaulted };
 }
 
 /** A link's mesh is a shipped preset or a local file name, never a URL to fetch. */
