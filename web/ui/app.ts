@@ -18,6 +18,7 @@ import { describeError, Messages } from './messages.js';
 import { ParametersPanel } from './parameters-panel.js';
 import { HELP, installShortcuts } from './shortcuts.js';
 import { splitter } from './splitter.js';
+import { StatsReadout } from './stats-readout.js';
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
@@ -28,6 +29,8 @@ export class App {
   readonly panels: Record<FieldName, HedgehogPanel>;
   readonly preview: PreviewPanel;
   readonly playback = new Playback();
+  /** The fall's numbers under the preview (descent, sideways, swings, tilt, spin, regime). */
+  readonly stats: StatsReadout;
   readonly messages: Messages;
   snapshot: Snapshot | null = null;
   loaded: Loaded | null = null;
@@ -92,6 +95,7 @@ export class App {
     };
     this.preview = new PreviewPanel(byId('preview-view'));
     playbackControls(byId('playback'), this.playback, this.preview);
+    this.stats = new StatsReadout(byId('playback'));
     this.playback.onChange(() => this.showPlayhead());
     this.history = new HistoryList(byId('history'), (index) => this.run(this.client.jumpTo(index)));
     this.params = new ParametersPanel(byId('params'), (change) => this.setParams(change));
@@ -310,6 +314,7 @@ export class App {
     this.panels.torque.setArrows(snapshot.arrows.torque);
     const trajectory = snapshot.trajectory;
     this.playback.setTrajectory(trajectory.frameCount, trajectory.fps);
+    this.stats.update(trajectory);
     this.preview.setTrajectory(trajectory, this.playback.frame);
     for (const panel of Object.values(this.panels)) {
       panel.setWindPath(trajectory.frames, trajectory.frameCount);
