@@ -17,8 +17,8 @@ export interface ResolvedMesh {
   note: string | null;
 }
 
-/** The unscaled mesh a design's body names. */
-async function namedMesh(
+/** The mesh a design's body names, not scaled by body.meshScale (scenes scale it per object). */
+export async function unscaledBodyMesh(
   core: HedgehogCore,
   source: AssetSource,
   design: Design,
@@ -52,7 +52,7 @@ export async function resolveBodyMesh(
   source: AssetSource,
   design: Design,
 ): Promise<ResolvedMesh> {
-  const named = await namedMesh(core, source, design);
+  const named = await unscaledBodyMesh(core, source, design);
   if (!named.mesh) return named;
   return { mesh: scaledMesh(named.mesh, design.body.meshScale), note: named.note };
 }
