@@ -3,7 +3,7 @@
 // vertical, a steady tumble about a horizontal body axis.
 import { describe, expect, it } from 'vitest';
 
-import { motionStats, REGIME_RULE, SWING_DEAD_BAND } from '../../web/design/stats.js';
+import { motionStats, REGIME_RULE, SWING_DEAD_BAND, swingsOf } from '../../web/design/stats.js';
 import type { Frame, Trajectory, TrajectoryEnd } from '../../web/design/trajectory.js';
 import type { Quat, Vec3 } from '../../web/design/types.js';
 
@@ -148,6 +148,31 @@ describe('a sinusoidal side-to-side swing', () => {
     expect(s.turns).toBeLessThan(1e-3);
     expect(s.spin_rate).toBeLessThan(1e-12);
     expect(s.regime).toBe('flutter');
+  });
+
+  it('a swing’s size is its velocity amplitude 2πfA (half-swing peaks)', () => {
+    const { count, amplitude } = swingsOf(swing(0).frames, 0.2);
+    expect(count).toBe(6);
+    expect(amplitude).toBeCloseTo(A * w, 12);
+  });
+
+  it('a throw that dies away is not a swing: a decaying push and a small wobble are steady', () => {
+    // 1 m/s sideways decaying with τ = 0.3 s, and a 15 mm wobble at 1 Hz (94 mm/s, 3% of the
+    // 3 m/s descent). The spread of v_x is mostly the throw's — √2 σ is over 5% of the
+    // descent — but the completed half-swings are the wobble's.
+    const a = 0.015;
+    const throwV = (t: number) => Math.exp(-t / 0.3);
+    const run = fall(3, (t) => ({
+      position: [0.3 * (1 - throwV(t)) + a * Math.sin(w * t), 10 - 3 * t, 0],
+      velocity: [throwV(t) + a * w * Math.cos(w * t), -3, 0],
+    }));
+    const vx = run.frames.filter((f) => f.t >= 0.2).map((f) => f.velocity[0]);
+    const mean = vx.reduce((sum, v) => sum + v, 0) / vx.length;
+    const sigma = Math.sqrt(vx.reduce((sum, v) => sum + (v - mean) ** 2, 0) / vx.length);
+    expect((Math.SQRT2 * sigma) / 3).toBeGreaterThan(REGIME_RULE.swingStrength);
+    const s = motionStats(run);
+    expect(s.swings).toBeGreaterThanOrEqual(4);
+    expect(s.regime).toBe('steady');
   });
 
   it('a steady drift across the swing leaves the count (principal axis of the variation)', () => {

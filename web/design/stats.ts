@@ -69,9 +69,9 @@ export const REGIME_RULE = {
   swingStrength: 0.05,
   /** … and the body never turned past this tilt, degrees (past it, it turns over). */
   flutterTilt: 90,
-  /** steady: no flutter-sized swings, no turning over, and over the last half the tilt
-   *  varies by at most this, degrees (a steady attitude: falling flat or a steady glide). */
-  steadyTiltRange: 15,
+  // steady: no flutter-sized swings, never turned over (tilt under flutterTilt) and no fast
+  // spin (spin_rate under spinRate): falling flat, edge-on or in a steady glide, at most
+  // wobbling or turning slowly.
 } as const;
 
 const TWO_PI = 2 * Math.PI;
@@ -117,12 +117,23 @@ function timeMean(ts: readonly number[], values: readonly number[]): number {
   return values.reduce((sum, v, i) => sum + w[i] * v, 0) / span;
 }
 
-/** The swings of a fall: their count and the size of the velocity swing. */
+/** The swings of a fall: their count and the size of a swing. */
 export interface Swings {
   /** Sign changes of the velocity along the principal axis (the `swings` key). */
   count: number;
-  /** √2 × the standard deviation of that velocity, m/s: a sinusoid's amplitude. */
+  /**
+   * Median over the complete half-swings (from one counted sign change to the next) of the
+   * largest |velocity| along the axis, m/s: a sinusoid's velocity amplitude; 0 with fewer
+   * than two sign changes. A throw that decays before the first reversal does not count.
+   */
   amplitude: number;
+}
+
+function medianOf(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const n = sorted.length;
+  if (n === 0) return 0;
+  return n % 2 === 1 ? sorted[(n - 1) / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
 }
 
 /**
@@ -146,26 +157,31 @@ export function swingsOf(frames: readonly Frame[], startTime: number): Swings {
     cxz += (vx - mx) * (vz - mz);
     czz += (vz - mz) ** 2;
   }
-  // The major axis of a symmetric 2×2 matrix is at angle ½ atan2(2 c_xz, c_xx − c_zz), and
-  // its eigenvalue is the variance along it.
+  // The major axis of a symmetric 2×2 matrix is at angle ½ atan2(2 c_xz, c_xx − c_zz).
   const angle = 0.5 * Math.atan2(2 * cxz, cxx - czz);
   const ux = Math.cos(angle);
   const uz = Math.sin(angle);
   const along = vs.map(([vx, vz]) => vx * ux + vz * uz);
-  const mean = mx * ux + mz * uz;
-  const variance = along.reduce((s, v) => s + (v - mean) ** 2, 0) / n;
   const peak = along.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
   const band = Math.max(SWING_DEAD_BAND.absolute, SWING_DEAD_BAND.relative * peak);
   let sign = 0;
   let count = 0;
+  // Largest |v| since the last counted sign change, and those of the completed half-swings.
+  let halfPeak = 0;
+  const halfPeaks: number[] = [];
   for (const v of along) {
     const s = v > band ? 1 : v < -band ? -1 : 0;
     if (s !== 0 && s !== sign) {
-      if (sign !== 0) count++;
+      if (sign !== 0) {
+        if (count > 0) halfPeaks.push(halfPeak);
+        count++;
+      }
       sign = s;
+      halfPeak = 0;
     }
+    halfPeak = Math.max(halfPeak, Math.abs(v));
   }
-  return { count, amplitude: Math.SQRT2 * Math.sqrt(variance) };
+  return { count, amplitude: medianOf(halfPeaks) };
 }
 
 /** What the regime rule reads beyond the reported keys. */
@@ -181,9 +197,8 @@ interface RegimeInputs {
   turnAxisVertical: number;
   /** |net| / total vertical rotation over the last half (1: one sense throughout). */
   spinSteadiness: number;
-  /** Largest tilt and its range (max − min) over the last half, degrees. */
+  /** Largest tilt over the last half, degrees. */
   lateTiltMax: number;
-  lateTiltRange: number;
 }
 
 /** The regime rule of docs/stats.md, first match wins. */
@@ -199,8 +214,7 @@ export function classify(r: RegimeInputs): Regime {
     return 'autorotate';
   const swinging = r.swings >= rule.flutterSwings && r.swingStrength >= rule.swingStrength;
   if (swinging && r.tiltMax < rule.flutterTilt) return 'flutter';
-  if (!swinging && r.tiltMax < rule.flutterTilt && r.lateTiltRange <= rule.steadyTiltRange)
-    return 'steady';
+  if (!swinging && r.tiltMax < rule.flutterTilt && r.spinRate < rule.spinRate) return 'steady';
   return 'chaotic';
 }
 
@@ -273,7 +287,6 @@ export function motionStats(
   const spinY = late.map((f, i) => dot(rows[lateFrom + i], f.angularVelocity));
   const spinAbs = timeMean(lateTs, spinY.map(Math.abs));
   const spinNet = Math.abs(timeMean(lateTs, spinY));
-  const lateTilts = tilts.slice(lateFrom);
 
   const swings = swingsOf(frames, t0 + SWING_START);
   const descentSpeed = duration > 0 ? drop / duration : 0;
@@ -290,8 +303,7 @@ export function motionStats(
     turns,
     turnAxisVertical,
     spinSteadiness: spinAbs > 0 ? spinNet / spinAbs : 0,
-    lateTiltMax: Math.max(...lateTilts),
-    lateTiltRange: Math.max(...lateTilts) - Math.min(...lateTilts),
+    lateTiltMax: Math.max(...tilts.slice(lateFrom)),
   });
   return {
     end,
