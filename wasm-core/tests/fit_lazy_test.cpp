@@ -38,7 +38,7 @@ double rel_diff(const Vec& a, const Vec& b) {
 
 bool prepared(int samples, int degree, double lambda) {
   std::shared_ptr<FitFactors> f;
-  REQUIRE(fit_factors(samples, degree, lambda, &f) == HH_OK);
+  REQUIRE(fit_factors(samples, degree, lambda, kPriorPaper, &f) == HH_OK);
   return f->edits_prepared();
 }
 
@@ -71,7 +71,7 @@ TEST_CASE("fit lazy: a fit from zero is the same before and after the edit facto
   const int M = 500, N = 30, K = sh_count(N);
   const double lambda = 0.37;  // numbers no other test uses: a fresh factorisation
   std::mt19937_64 rng(31);
-  const int h = hh_fitter_create(M, N, lambda);
+  const int h = hh_fitter_create(M, N, lambda, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   CHECK_FALSE(prepared(M, N, lambda));
 
@@ -140,7 +140,7 @@ TEST_CASE("fit lazy: hh_fitter_prepare forms G and P once, counted in the cache'
           "edits after it equal the reference") {
   const int M = 200, N = 12, K = sh_count(N);
   const double lambda = 0.43;
-  const int h = hh_fitter_create(M, N, lambda);
+  const int h = hh_fitter_create(M, N, lambda, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   CHECK_FALSE(prepared(M, N, lambda));
   const double before = fit_cache_bytes();
@@ -152,7 +152,7 @@ TEST_CASE("fit lazy: hh_fitter_prepare forms G and P once, counted in the cache'
   CHECK(fit_cache_bytes() - before == doctest::Approx(added));
   // A second fitter with the same numbers shares the prepared factorisation.
   const long built = fit_factorisations_built();
-  const int h2 = hh_fitter_create(M, N, lambda);
+  const int h2 = hh_fitter_create(M, N, lambda, HH_PRIOR_PAPER);
   REQUIRE(h2 > 0);
   CHECK(fit_factorisations_built() == built);
   CHECK(fit_cache_bytes() - before == doctest::Approx(added));

@@ -1,6 +1,7 @@
-// The fit and the edits (model.md "The fit", "Edits"), through the C API as the worker uses
-// it: the fast Woodbury form against the paper's dense form, lambda = 0 meeting the edit,
-// each tool's formula, the reference vector, and refusals that write nothing.
+// The fit and the edits (model.md "The fit", "A smoother fit", "Edits"), through the C API as
+// the worker uses it: the fast Woodbury form against the paper's dense form for both priors,
+// lambda = 0 meeting the edit, each tool's formula, the reference vector, and refusals that
+// write nothing.
 #include <doctest/doctest.h>
 
 #include "vector_reader.h"
@@ -138,57 +139,71 @@ const double* params_of(const Op& op) { return op.params.empty() ? nullptr : op.
 
 using hedgehog_test::json_numbers;
 
+constexpr int kPriors[] = {HH_PRIOR_PAPER, HH_PRIOR_SMOOTH};
+const char* prior_name(int prior) { return prior == HH_PRIOR_SMOOTH ? "smooth" : "paper"; }
+
+// The smooth prior's w(l) of model.md as docs/model.md states it, written here independently
+// of fit/prior.cpp: ((20 + l(l+1)) / (20 + 8 * 9))^3; 1 for the paper's prior.
+double stated_weight(int prior, int l) {
+  return prior == HH_PRIOR_SMOOTH ? std::pow((20.0 + l * (l + 1)) / 92.0, 3) : 1.0;
+}
+
 }  // namespace
 
-TEST_CASE("fit: fast fit equals the paper's dense form to 1e-9 for every operation and lambda in "
-          "{0.01, 1, 10}") {
+TEST_CASE("fit: fast fit equals the paper's dense form to 1e-9 for every operation, lambda in "
+          "{0.01, 1, 10} and both priors") {
   const int M = 500, N = 30;
   std::mt19937_64 rng(11);
-  for (double lambda : {0.01, 1.0, 10.0}) {
-    const int h = hh_fitter_create(M, N, lambda);
+  for (int prior : kPriors)
+    for (double lambda : {0.01, 1.0, 10.0}) {
+      CAPTURE(prior_name(prior));
+      const int h = hh_fitter_create(M, N, lambda, prior);
+      REQUIRE(h > 0);
+      const Vec A = random_field(N, rng), A0 = random_field(N, rng);
+      const Vec C = arrows_of(h, A, M), origin = arrows_of(h, A0, M);
+      const std::vector<int> S = random_selection(M, 40, rng);
+      const Vec w = random_weights(40, rng);
+      for (const Op& op : all_ops()) {
+        CAPTURE(lambda);
+        CAPTURE(op.name);
+        const int K = sh_count(N);
+        Vec Af(3 * K), Cf(3 * M), Ad(3 * K), Cd(3 * M);
+        REQUIRE(hh_edit(h, A.data(), C.data(), origin.data(), op.op, params_of(op), S.data(),
+                        w.data(), 40, Af.data(), Cf.data()) == HH_OK);
+        REQUIRE(hh_edit_dense(h, A.data(), C.data(), origin.data(), op.op, params_of(op),
+                              S.data(), w.data(), 40, Ad.data(), Cd.data()) == HH_OK);
+        CHECK(max_diff(Af, Ad) / max_abs(Ad) < 1e-9);
+        CHECK(max_diff(Cf, Cd) / max_abs(Cd) < 1e-9);
+        // The edit moved the field: the comparison is not between two copies of A.
+        CHECK(max_diff(Ad, A) > 1e-6 * max_abs(A));
+      }
+      hh_fitter_destroy(h);
+    }
+}
+
+TEST_CASE("fit: at lambda = 0 the new arrows meet the edited arrows to 1e-9, both priors") {
+  const int M = 500, N = 30;
+  std::mt19937_64 rng(12);
+  for (int prior : kPriors) {
+    CAPTURE(prior_name(prior));
+    const int h = hh_fitter_create(M, N, 0.0, prior);
     REQUIRE(h > 0);
     const Vec A = random_field(N, rng), A0 = random_field(N, rng);
     const Vec C = arrows_of(h, A, M), origin = arrows_of(h, A0, M);
     const std::vector<int> S = random_selection(M, 40, rng);
     const Vec w = random_weights(40, rng);
     for (const Op& op : all_ops()) {
-      CAPTURE(lambda);
       CAPTURE(op.name);
-      const int K = sh_count(N);
-      Vec Af(3 * K), Cf(3 * M), Ad(3 * K), Cd(3 * M);
+      const Vec target = edited_arrows(op, C, origin, S, w, M);
+      Vec A1(A.size()), C1(C.size());
       REQUIRE(hh_edit(h, A.data(), C.data(), origin.data(), op.op, params_of(op), S.data(),
-                      w.data(), 40, Af.data(), Cf.data()) == HH_OK);
-      REQUIRE(hh_edit_dense(h, A.data(), C.data(), origin.data(), op.op, params_of(op),
-                            S.data(), w.data(), 40, Ad.data(), Cd.data()) == HH_OK);
-      CHECK(max_diff(Af, Ad) / max_abs(Ad) < 1e-9);
-      CHECK(max_diff(Cf, Cd) / max_abs(Cd) < 1e-9);
-      // The edit moved the field: the comparison is not between two copies of A.
-      CHECK(max_diff(Ad, A) > 1e-6 * max_abs(A));
+                      w.data(), 40, A1.data(), C1.data()) == HH_OK);
+      const double scale = max_abs(target);
+      CHECK(max_diff(C1, target) / scale < 1e-9);                  // the arrows returned
+      CHECK(max_diff(arrows_of(h, A1, M), target) / scale < 1e-9);  // Y A' itself
     }
     hh_fitter_destroy(h);
   }
-}
-
-TEST_CASE("fit: at lambda = 0 the new arrows meet the edited arrows to 1e-9") {
-  const int M = 500, N = 30;
-  std::mt19937_64 rng(12);
-  const int h = hh_fitter_create(M, N, 0.0);
-  REQUIRE(h > 0);
-  const Vec A = random_field(N, rng), A0 = random_field(N, rng);
-  const Vec C = arrows_of(h, A, M), origin = arrows_of(h, A0, M);
-  const std::vector<int> S = random_selection(M, 40, rng);
-  const Vec w = random_weights(40, rng);
-  for (const Op& op : all_ops()) {
-    CAPTURE(op.name);
-    const Vec target = edited_arrows(op, C, origin, S, w, M);
-    Vec A1(A.size()), C1(C.size());
-    REQUIRE(hh_edit(h, A.data(), C.data(), origin.data(), op.op, params_of(op), S.data(),
-                    w.data(), 40, A1.data(), C1.data()) == HH_OK);
-    const double scale = max_abs(target);
-    CHECK(max_diff(C1, target) / scale < 1e-9);                  // the arrows returned
-    CHECK(max_diff(arrows_of(h, A1, M), target) / scale < 1e-9);  // Y A' itself
-  }
-  hh_fitter_destroy(h);
 }
 
 TEST_CASE("fit: the fit reproduces vectors/fit_n4_m30.json to 1e-10, fast and dense") {
@@ -200,7 +215,7 @@ TEST_CASE("fit: the fit reproduces vectors/fit_n4_m30.json to 1e-10, fast and de
   const Vec idx = json_numbers(text, "indices"), w = json_numbers(text, "weights");
   const double factor = json_numbers(text, "factor")[0];
   std::vector<int> S(idx.begin(), idx.end());
-  const int h = hh_fitter_create(M, N, lambda);
+  const int h = hh_fitter_create(M, N, lambda, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   REQUIRE(A.size() == 3 * std::size_t(sh_count(N)));
   const Vec C = arrows_of(h, A, M);
@@ -224,7 +239,7 @@ struct Small {
   std::vector<int> S{3, 17, 18, 40};
   Small() {
     std::mt19937_64 rng(5);
-    h = hh_fitter_create(M, N, 0.0);
+    h = hh_fitter_create(M, N, 0.0, HH_PRIOR_PAPER);
     REQUIRE(h > 0);
     A = random_field(N, rng);
     C = arrows_of(h, A, M);
@@ -311,7 +326,7 @@ TEST_CASE("fit: with lambda > 0 a long chain of fast edits keeps the returned ar
           "Y A'") {
   const int M = 500, N = 30;
   std::mt19937_64 rng(21);
-  const int h = hh_fitter_create(M, N, 1.0);
+  const int h = hh_fitter_create(M, N, 1.0, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   Vec A = random_field(N, rng), C = arrows_of(h, A, M);
   const Vec origin = C;
@@ -326,46 +341,50 @@ TEST_CASE("fit: with lambda > 0 a long chain of fast edits keeps the returned ar
   hh_fitter_destroy(h);
 }
 
-TEST_CASE("fit: fitting target arrows from A = 0 is the regularised least-squares fit, and meets "
-          "the target at lambda = 0") {
+TEST_CASE("fit: fitting target arrows from A = 0 is the regularised least-squares fit with the "
+          "prior's stated weights, and meets the target at lambda = 0") {
   const int M = 200, N = 15, K = sh_count(N);
   std::mt19937_64 rng(3);
   std::normal_distribution<double> g;
   Vec target(3 * M);
   for (double& x : target) x = g(rng);
-  for (double lambda : {0.0, 0.5, 1.0}) {
-    CAPTURE(lambda);
-    const int h = hh_fitter_create(M, N, lambda);
-    REQUIRE(h > 0);
-    Vec A(3 * K), C(3 * M);
-    REQUIRE(hh_fit_arrows(h, target.data(), A.data(), C.data()) == HH_OK);
-    CHECK(max_diff(arrows_of(h, A, M), C) < 1e-9 * max_abs(target));
-    if (lambda == 0) {
-      CHECK(max_diff(C, target) < 1e-9 * max_abs(target));
-    } else {
-      // (Y^T Y + lambda I) A = Y^T target, solved here independently.
-      Vec dirs(3 * M), Y(std::size_t(M) * K);
-      hh_samples(M, dirs.data());
-      REQUIRE(hh_sh_eval(N, dirs.data(), M, Y.data()) == HH_OK);
-      using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-      Eigen::Map<const RowMat> Ym(Y.data(), M, K);
-      Eigen::Map<const RowMat> T(target.data(), M, 3);
-      const Eigen::MatrixXd H =
-          Ym.transpose() * Ym + lambda * Eigen::MatrixXd::Identity(K, K);
-      const Eigen::MatrixXd ref = H.ldlt().solve(Ym.transpose() * T);
-      double worst = 0;
-      for (int k = 0; k < K; ++k)
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(A[3 * k + c] - ref(k, c)));
-      CHECK(worst / ref.cwiseAbs().maxCoeff() < 1e-9);
+  for (int prior : kPriors)
+    for (double lambda : {0.0, 0.5, 1.0}) {
+      CAPTURE(lambda);
+      CAPTURE(prior_name(prior));
+      const int h = hh_fitter_create(M, N, lambda, prior);
+      REQUIRE(h > 0);
+      Vec A(3 * K), C(3 * M);
+      REQUIRE(hh_fit_arrows(h, target.data(), A.data(), C.data()) == HH_OK);
+      CHECK(max_diff(arrows_of(h, A, M), C) < 1e-9 * max_abs(target));
+      if (lambda == 0) {
+        CHECK(max_diff(C, target) < 1e-9 * max_abs(target));
+      } else {
+        // (Y^T Y + lambda W) A = Y^T target, solved here independently.
+        Vec dirs(3 * M), Y(std::size_t(M) * K);
+        hh_samples(M, dirs.data());
+        REQUIRE(hh_sh_eval(N, dirs.data(), M, Y.data()) == HH_OK);
+        using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+        Eigen::Map<const RowMat> Ym(Y.data(), M, K);
+        Eigen::Map<const RowMat> T(target.data(), M, 3);
+        Eigen::VectorXd w(K);
+        for (int l = 0; l <= N; ++l)
+          for (int m = -l; m <= l; ++m) w[sh_index(l, m)] = stated_weight(prior, l);
+        const Eigen::MatrixXd H = Ym.transpose() * Ym + Eigen::MatrixXd(lambda * w.asDiagonal());
+        const Eigen::MatrixXd ref = H.ldlt().solve(Ym.transpose() * T);
+        double worst = 0;
+        for (int k = 0; k < K; ++k)
+          for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(A[3 * k + c] - ref(k, c)));
+        CHECK(worst / ref.cwiseAbs().maxCoeff() < 1e-9);
+      }
+      hh_fitter_destroy(h);
     }
-    hh_fitter_destroy(h);
-  }
 }
 
 TEST_CASE("fit: hh_arrows is the field evaluated at the Fibonacci samples") {
   const int M = 123, N = 9;
   std::mt19937_64 rng(4);
-  const int h = hh_fitter_create(M, N, 1.0);
+  const int h = hh_fitter_create(M, N, 1.0, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   const Vec A = random_field(N, rng);
   Vec dirs(3 * M), ref(3 * M);
@@ -378,7 +397,7 @@ TEST_CASE("fit: hh_arrows is the field evaluated at the Fibonacci samples") {
 TEST_CASE("fit: an edit written over its own inputs equals the edit into fresh buffers") {
   const int M = 500, N = 30;
   std::mt19937_64 rng(8);
-  const int h = hh_fitter_create(M, N, 1.0);
+  const int h = hh_fitter_create(M, N, 1.0, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   const Vec A = random_field(N, rng), C = arrows_of(h, A, M);
   const std::vector<int> S = random_selection(M, 41, rng);
@@ -399,7 +418,7 @@ TEST_CASE("fit: an edit written over its own inputs equals the edit into fresh b
 TEST_CASE("fit: invalid edits are refused with a message and write nothing") {
   const int M = 80, N = 8, K = sh_count(N);
   std::mt19937_64 rng(6);
-  const int h = hh_fitter_create(M, N, 1.0);
+  const int h = hh_fitter_create(M, N, 1.0, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   const Vec A = random_field(N, rng), C = arrows_of(h, A, M);
   const std::vector<int> S{1, 2, 3};
@@ -473,19 +492,24 @@ TEST_CASE("fit: invalid edits are refused with a message and write nothing") {
 }
 
 TEST_CASE("fit: fitters with invalid numbers are refused, and the dense form refuses lambda = 0") {
-  CHECK(hh_fitter_create(0, 30, 1.0) == 0);
-  CHECK(hh_fitter_create(100001, 30, 1.0) == 0);
-  CHECK(hh_fitter_create(500, -1, 1.0) == 0);
-  CHECK(hh_fitter_create(500, 61, 1.0) == 0);
-  CHECK(hh_fitter_create(500, 30, -0.5) == 0);
-  CHECK(hh_fitter_create(500, 30, std::nan("")) == 0);
-  CHECK(hh_fitter_create(500, 30, INFINITY) == 0);
-  CHECK(hh_fitter_create(100000, 60, 1.0) == 0);  // far beyond the memory bound
+  CHECK(hh_fitter_create(0, 30, 1.0, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(100001, 30, 1.0, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(500, -1, 1.0, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(500, 61, 1.0, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(500, 30, -0.5, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(500, 30, std::nan(""), HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(500, 30, INFINITY, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(100000, 60, 1.0, HH_PRIOR_PAPER) == 0);  // far beyond the memory bound
   CHECK(std::string(hh_last_error()).find("memory") != std::string::npos);
   // lambda = 0 with more samples than basis functions: Y Y^T is singular.
-  CHECK(hh_fitter_create(100, 3, 0.0) == 0);
+  CHECK(hh_fitter_create(100, 3, 0.0, HH_PRIOR_PAPER) == 0);
+  CHECK(hh_fitter_create(100, 3, 0.0, HH_PRIOR_SMOOTH) == 0);
+  // Priors other than the two.
+  CHECK(hh_fitter_create(500, 30, 1.0, 2) == 0);
+  CHECK(std::string(hh_last_error()).find("prior") != std::string::npos);
+  CHECK(hh_fitter_create(500, 30, 1.0, -1) == 0);
   // The dense form at lambda = 0.
-  const int h = hh_fitter_create(30, 6, 0.0);
+  const int h = hh_fitter_create(30, 6, 0.0, HH_PRIOR_PAPER);
   REQUIRE(h > 0);
   const int K = sh_count(6);
   Vec A(3 * K, 0.0), C(90, 0.0), A1(3 * K, 3.0), C1(90, 3.0);
@@ -499,13 +523,27 @@ TEST_CASE("fit: fitters with invalid numbers are refused, and the dense form ref
 
 TEST_CASE("fit: a second fitter with the same numbers reuses the cached factorisation; destroyed "
           "handles are refused") {
-  const int a = hh_fitter_create(200, 12, 0.75);
+  const int a = hh_fitter_create(200, 12, 0.75, HH_PRIOR_PAPER);
   REQUIRE(a > 0);
   const long built = fit_factorisations_built();
-  const int b = hh_fitter_create(200, 12, 0.75);
+  const int b = hh_fitter_create(200, 12, 0.75, HH_PRIOR_PAPER);
   REQUIRE(b > 0);
   CHECK(b != a);
   CHECK(fit_factorisations_built() == built);
+  // The same numbers with the other prior are another factorisation, with other results.
+  const int c = hh_fitter_create(200, 12, 0.75, HH_PRIOR_SMOOTH);
+  REQUIRE(c > 0);
+  CHECK(fit_factorisations_built() == built + 1);
+  {
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g;
+    Vec target(600), Ap(3 * sh_count(12)), As(Ap.size()), Cp(600), Cs(600);
+    for (double& x : target) x = g(rng);
+    REQUIRE(hh_fit_arrows(a, target.data(), Ap.data(), Cp.data()) == HH_OK);
+    REQUIRE(hh_fit_arrows(c, target.data(), As.data(), Cs.data()) == HH_OK);
+    CHECK(max_diff(Ap, As) > 1e-3 * max_abs(Ap));
+  }
+  hh_fitter_destroy(c);
   hh_fitter_destroy(a);
   const int K = sh_count(12);
   Vec A(3 * K, 0.0), C(600);

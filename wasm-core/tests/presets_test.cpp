@@ -4,10 +4,8 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,30 +17,13 @@
 #include "presets/face_model.h"
 #include "presets/mass_properties.h"
 #include "sh/samples.h"
+#include "test_meshes.h"
 
 using namespace hedgehog;
+using hedgehog_test::Mesh;
+using hedgehog_test::read_obj;
 
 namespace {
-
-struct Mesh {
-  std::vector<double> v;
-  std::vector<int> f;
-  int nv() const { return int(v.size() / 3); }
-  int nf() const { return int(f.size() / 3); }
-  MeshView view() const {
-    MeshView m;
-    m.vertices = v.data();
-    m.n_vertices = nv();
-    m.triangles = f.data();
-    m.n_tris = nf();
-    return m;
-  }
-  int add(const Eigen::Vector3d& p) {
-    v.insert(v.end(), {p.x(), p.y(), p.z()});
-    return nv() - 1;
-  }
-  void tri(int a, int b, int c) { f.insert(f.end(), {a, b, c}); }
-};
 
 // Axis-aligned box [lo, hi], 12 outward-wound triangles.
 Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -125,29 +106,6 @@ std::unique_ptr<FaceModel> model(const Mesh& m, bool closed) {
 }
 
 double max_abs(const Eigen::Matrix3d& a) { return a.cwiseAbs().maxCoeff(); }
-
-// Minimal OBJ reader (v and f lines, triangles or fans, 1-based indices, v/vt/vn forms).
-bool read_obj(const std::string& path, Mesh& m) {
-  std::ifstream in(path);
-  if (!in) return false;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
-      double x, y, z;
-      s >> x >> y >> z;
-      m.add(Eigen::Vector3d(x, y, z));
-    } else if (tag == "f") {
-      std::vector<int> idx;
-      std::string w;
-      while (s >> w) idx.push_back(std::stoi(w.substr(0, w.find('/'))) - 1);
-      for (std::size_t k = 2; k < idx.size(); ++k) m.tri(idx[0], idx[k - 1], idx[k]);
-    }
-  }
-  return m.nf() > 0;
-}
 
 }  // namespace
 

@@ -31,9 +31,9 @@ int bad_handle(int handle) {
 
 extern "C" {
 
-int hh_fitter_create(int samples, int degree, double lambda) {
+int hh_fitter_create(int samples, int degree, double lambda, int prior) {
   std::shared_ptr<FitFactors> factors;
-  if (fit_factors(samples, degree, lambda, &factors) != HH_OK) return 0;
+  if (fit_factors(samples, degree, lambda, prior, &factors) != HH_OK) return 0;
   auto& t = fitters();
   std::size_t slot = 0;
   while (slot < t.size() && t[slot]) ++slot;

@@ -30,11 +30,18 @@ int hh_field_eval(int degree, const double* coeffs, const double* dirs, int n, d
 int hh_samples(int count, double* out);
 
 // --- the fit (HedgehogAD eq. 2-3) and the edits of model.md ---------------------------------
-// A fitter holds Y (M x K) and, per lambda, the Cholesky factor of Y Y^T + lambda I and (formed
-// on the first hh_edit or by hh_fitter_prepare) G = (Y Y^T + lambda I)^-1 and P = Y^T G.
-// Handles are small positive ints; the factorisation for one (M, N, lambda) is built on first
-// use and cached inside the module, so creating a second fitter with the same numbers is cheap.
-int hh_fitter_create(int samples, int degree, double lambda);  // > 0, or 0 on failure
+// The fit minimises ||Y A' - C_edited||^2 + lambda ||W^1/2 (A' - A)||^2, W = diag(w(l)) the
+// prior's degree weight (model.md "A smoother fit"; w(l) in fit/prior.h).
+enum hh_fit_prior {
+  HH_PRIOR_PAPER = 0,  // w = 1: the paper's fit, the default
+  HH_PRIOR_SMOOTH = 1  // w(l) = ((20 + l(l+1)) / 92)^3, a Sobolev-type weight
+};
+// A fitter holds Y (M x K) and, per (lambda, prior), the Cholesky factor of Y W^-1 Y^T +
+// lambda I and (formed on the first hh_edit or by hh_fitter_prepare) G = (Y W^-1 Y^T +
+// lambda I)^-1 and P = W^-1 Y^T G. Handles are small positive ints; the factorisation for one
+// (M, N, lambda, prior) is built on first use and cached inside the module, so creating a
+// second fitter with the same numbers is cheap.
+int hh_fitter_create(int samples, int degree, double lambda, int prior);  // > 0, or 0
 void hh_fitter_destroy(int fitter);
 // Forms G and P now (shared by every fitter of the same numbers), so that the first hh_edit
 // does not: a fit from zero (hh_fit_arrows) never needs them.
@@ -55,13 +62,13 @@ enum hh_edit_op {
 int hh_edit(int fitter, const double* A, const double* C, const double* origin_arrows,
             int op, const double* params, const int* indices, const double* weights,
             int selected, double* A_out, double* C_out);
-// The same edit fitted by the paper's dense form (Y^T Y + lambda I)^-1 (Y^T C_edited +
-// lambda A): the reference for tests and the fit_direct_ms baseline. lambda must be > 0.
+// The same edit fitted by the paper's dense form (Y^T Y + lambda W)^-1 (Y^T C_edited +
+// lambda W A): the reference for tests and the fit_direct_ms baseline. lambda must be > 0.
 int hh_edit_dense(int fitter, const double* A, const double* C, const double* origin_arrows,
                   int op, const double* params, const int* indices, const double* weights,
                   int selected, double* A_out, double* C_out);
 // Drops the cached K x K factor of the dense form, so that the next hh_edit_dense factors
-// Y^T Y + lambda I again: the benchmark times the paper's per-edit solve this way.
+// Y^T Y + lambda W again: the benchmark times the paper's per-edit solve this way.
 int hh_fitter_drop_dense_factor(int fitter);
 // Fit a whole field from target arrows (M x 3) starting from A = 0 (all samples selected):
 // how presets get their coefficients. Writes A (K x 3) and Y A (M x 3).
@@ -101,6 +108,18 @@ int hh_mass_properties(const double* vertices, int n_vertices, const int* triang
 int hh_sample_mesh_fields(const double* vertices, int n_vertices, const int* triangles,
                           int n_tris, int closed, int samples, double* force, double* torque,
                           double* rotational_drag);
+// The added-mass tensors of the mesh's equivalent ellipsoid (model.md; presets/added_mass.h):
+// A (9, kg) and B (9, kg m^2), row-major, body frame, for air (or water) of this density
+// (kg/m^3). thin != 0: principal axes of the area's second moments, else of the volume's.
+// The mesh must already be centred on its centre of mass.
+int hh_added_mass(const double* vertices, int n_vertices, const int* triangles, int n_tris,
+                  int thin, double density, double* A_out, double* B_out);
+// The thin-shape rotational-lift coefficients c_R (3, m^3) of the mesh (model.md;
+// presets/rotational_lift.h: C_R = pi times the strip integral of the squared chord in the
+// plane of the two largest principal extents). Centred on its centre of mass as above.
+int hh_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
+                       int n_tris, double* c_out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,12 +1,13 @@
 // The regularised fit (see fitter.h for the maths): building and caching the factorisations,
 // and the edit kernels.
 //
-// Building, per (M, N): Y row by row with ShBasis, Y Y^T by a symmetric rank-K update.
-// Per lambda: the Cholesky factor L L^T = Y Y^T + lambda I (refused unless it succeeds and its
-// reciprocal condition estimate exceeds kMinRcond, so lambda = 0 with M > K or clustered
-// samples gives HH_NOT_CONVERGED rather than noise); on the first fast edit (or
-// prepare_edits), G = L^-T L^-1 symmetrised and P^T = G Y. Fits from A = 0 use L alone.
-// The dense reference factors Y^T Y + lambda I (K x K) on first use.
+// Building, per (M, N): Y row by row with ShBasis. Per prior: Y W^-1 Y^T by a symmetric
+// rank-K update of Y W^-1/2. Per lambda: the Cholesky factor L L^T = Y W^-1 Y^T + lambda I
+// (refused unless it succeeds and its reciprocal condition estimate exceeds kMinRcond, so
+// lambda = 0 with M > K or clustered samples gives HH_NOT_CONVERGED rather than noise); on the
+// first fast edit (or prepare_edits), G = L^-T L^-1 symmetrised and P^T = G Y W^-1. Fits from
+// A = 0 use L alone. The dense reference factors Y^T Y + lambda W (K x K) on first use.
+// The paper's prior (W = I) skips every multiplication by W, so its numbers are unchanged.
 //
 // The fast edit keeps A and C planar (x, y and z components each contiguous) so that the
 // inner loops, P[:, i] r_i summed four selected columns at a time, run over contiguous
@@ -23,6 +24,7 @@
 
 #include "bindings/api_errors.h"
 #include "bindings/hedgehog_api.h"
+#include "fit/prior.h"
 #include "sh/samples.h"
 #include "sh/spherical_harmonics.h"
 
@@ -44,6 +46,7 @@ using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 constexpr double kMinRcond = 1e-12;
 constexpr std::size_t kMaxCachedFactors = 8;
 constexpr std::size_t kMaxCachedBases = 3;
+constexpr std::size_t kMaxCachedGrams = 4;
 constexpr std::size_t kMaxCachedNeighbours = 4;
 constexpr double kFactorCacheBytes = 160e6;
 
@@ -56,6 +59,10 @@ std::vector<std::shared_ptr<FitFactors>>& factor_cache() {
 }
 std::vector<std::shared_ptr<const FitBasis>>& basis_cache() {
   static std::vector<std::shared_ptr<const FitBasis>> cache;
+  return cache;
+}
+std::vector<std::shared_ptr<const FitGram>>& gram_cache() {
+  static std::vector<std::shared_ptr<const FitGram>> cache;
   return cache;
 }
 std::vector<std::pair<int, std::shared_ptr<const std::vector<int>>>>& neighbour_cache() {
@@ -93,13 +100,48 @@ std::shared_ptr<const FitBasis> basis_for(int samples, int degree) {
   const ShBasis sh(degree);
   for (int i = 0; i < M; ++i)
     sh.eval(b->dirs[3 * i], b->dirs[3 * i + 1], b->dirs[3 * i + 2], &b->Y[std::size_t(i) * K]);
-  b->gram.assign(std::size_t(M) * M, 0.0);
-  Eigen::Map<const RowMat> Y(b->Y.data(), M, K);
-  Eigen::Map<Eigen::MatrixXd> gram(b->gram.data(), M, M);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(Y);
   cache.insert(cache.begin(), b);
   if (cache.size() > kMaxCachedBases) cache.pop_back();
   return b;
+}
+
+// W's diagonal and Y W^-1 Y^T for (M, N, prior), cached.
+std::shared_ptr<const FitGram> gram_for(int samples, int degree, int prior) {
+  auto& cache = gram_cache();
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    const FitBasis& b = *cache[i]->basis;
+    if (b.samples == samples && b.degree == degree && cache[i]->prior == prior) {
+      touch(cache, i);
+      return cache.front();
+    }
+  }
+  auto g = std::make_shared<FitGram>();
+  g->basis = basis_for(samples, degree);
+  g->prior = prior;
+  const int M = samples, K = g->basis->count;
+  Eigen::Map<const RowMat> Y(g->basis->Y.data(), M, K);
+  g->gram.assign(std::size_t(M) * M, 0.0);
+  Eigen::Map<Eigen::MatrixXd> gram(g->gram.data(), M, M);
+  if (prior == kPriorPaper) {
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(Y);
+  } else {
+    g->weight.resize(K);
+    g->inv_weight.resize(K);
+    Eigen::VectorXd root(K);  // W^-1/2
+    for (int l = 0; l <= degree; ++l) {
+      const double w = prior_weight(prior, l);
+      for (int k = l * l; k < (l + 1) * (l + 1); ++k) {
+        g->weight[k] = w;
+        g->inv_weight[k] = 1.0 / w;
+        root[k] = 1.0 / std::sqrt(w);
+      }
+    }
+    const RowMat scaled = Y * root.asDiagonal();
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(scaled);
+  }
+  cache.insert(cache.begin(), g);
+  if (cache.size() > kMaxCachedGrams) cache.pop_back();
+  return g;
 }
 
 // Drops least recently used factorisations (never the most recent one) beyond the limits.
@@ -156,13 +198,17 @@ double fit_cache_bytes() {
   return bytes;
 }
 
-int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFactors>* out) {
+int fit_factors(int samples, int degree, double lambda, int prior,
+                std::shared_ptr<FitFactors>* out) {
   if (samples < 1 || samples > kMaxFitSamples)
     return fail(HH_BAD_ARGUMENT, "samples must be in 1.." + std::to_string(kMaxFitSamples));
   if (degree < 0 || degree > kMaxFitDegree)
     return fail(HH_BAD_ARGUMENT, "degree must be in 0.." + std::to_string(kMaxFitDegree));
   if (!std::isfinite(lambda) || !(lambda >= 0))
     return fail(HH_BAD_ARGUMENT, "lambda must be finite and >= 0");
+  if (!valid_prior(prior))
+    return fail(HH_BAD_ARGUMENT, "unknown fit prior " + std::to_string(prior) +
+                                     " (0: paper, 1: smooth)");
   lambda += 0.0;  // -0 -> +0, one cache key
   const double M = samples, K = sh_count(degree);
   if (3 * M * M + 2 * M * K > kMaxFitDoubles)
@@ -172,28 +218,30 @@ int fit_factors(int samples, int degree, double lambda, std::shared_ptr<FitFacto
   auto& cache = factor_cache();
   for (std::size_t i = 0; i < cache.size(); ++i) {
     const FitFactors& f = *cache[i];
-    if (f.basis->samples == samples && f.basis->degree == degree && f.lambda == lambda) {
+    if (f.basis->samples == samples && f.basis->degree == degree && f.lambda == lambda &&
+        f.prior() == prior) {
       touch(cache, i);
       *out = cache.front();
       return HH_OK;
     }
   }
 
-  auto basis = basis_for(samples, degree);
-  const int m = basis->samples;
+  auto gram = gram_for(samples, degree, prior);
+  const int m = samples;
   auto f = std::make_shared<FitFactors>();
-  f->basis = basis;
+  f->basis = gram->basis;
+  f->gram = gram;
   f->lambda = lambda;
-  f->L = basis->gram;  // factored in place: L in the lower triangle
+  f->L = gram->gram;  // factored in place: L in the lower triangle
   Eigen::Map<Eigen::MatrixXd> H(f->L.data(), m, m);
   H.diagonal().array() += lambda;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(H);
   if (llt.info() != Eigen::Success)
-    return fail(HH_NOT_CONVERGED, "Y Y^T + lambda I is not positive definite (lambda = 0 needs "
-                                  "no more samples than basis functions)");
+    return fail(HH_NOT_CONVERGED, "Y W^-1 Y^T + lambda I is not positive definite (lambda = 0 "
+                                  "needs no more samples than basis functions)");
   const double rc = llt.rcond();
   if (!(rc > kMinRcond))
-    return fail(HH_NOT_CONVERGED, "Y Y^T + lambda I is too ill-conditioned to fit (reciprocal "
+    return fail(HH_NOT_CONVERGED, "Y W^-1 Y^T + lambda I is too ill-conditioned to fit (reciprocal "
                                   "condition " + std::to_string(rc) + "); raise lambda");
   ++g_built;
 
@@ -217,9 +265,12 @@ void prepare_edits(FitFactors* f) {
   for (int j = 0; j < m; ++j)
     for (int i = j + 1; i < m; ++i) G(i, j) = G(j, i) = 0.5 * (G(i, j) + G(j, i));
   f->Pt.resize(std::size_t(m) * k);
-  Eigen::Map<RowMat>(f->Pt.data(), m, k).noalias() =
-      Eigen::Map<const RowMat>(f->G.data(), m, m) *
-      Eigen::Map<const RowMat>(f->basis->Y.data(), m, k);
+  Eigen::Map<RowMat> Pt(f->Pt.data(), m, k);
+  Pt.noalias() = Eigen::Map<const RowMat>(f->G.data(), m, m) *
+                 Eigen::Map<const RowMat>(f->basis->Y.data(), m, k);
+  const auto& inv_weight = f->gram->inv_weight;  // P^T = G Y W^-1
+  if (!inv_weight.empty())
+    Pt.array().rowwise() *= Eigen::Map<const Eigen::RowVectorXd>(inv_weight.data(), k).array();
   // The factorisation grew: it counts as used now, and the cache may have to shed others.
   auto& cache = factor_cache();
   for (std::size_t i = 0; i < cache.size(); ++i) {
@@ -350,21 +401,29 @@ int Fitter::edit_dense(const double* A, const double* C, const double* origin, i
     return s;
   const int K = basis_->count, M = basis_->samples;
   Eigen::Map<const RowMat> Y(basis_->Y.data(), M, K);
+  const auto& weight = f_->gram->weight;  // empty: W = I
   if (!f_->dense) {
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(K, K);
     H.selfadjointView<Eigen::Lower>().rankUpdate(Y.transpose());
-    H.diagonal().array() += lambda;
+    if (weight.empty())
+      H.diagonal().array() += lambda;
+    else
+      H.diagonal() += lambda * Eigen::Map<const Eigen::VectorXd>(weight.data(), K);
     auto d = std::make_shared<DenseFactor>();
     d->llt.compute(H);
     if (d->llt.info() != Eigen::Success)
-      return fail(HH_NOT_CONVERGED, "Y^T Y + lambda I is not positive definite");
+      return fail(HH_NOT_CONVERGED, "Y^T Y + lambda W is not positive definite");
     f_->dense = d;
   }
   dense_c_.assign(C, C + 3 * std::size_t(M));
   for (int j = 0; j < e.count; ++j)
     for (int c = 0; c < 3; ++c) dense_c_[3 * std::size_t(e.indices[j]) + c] += r_[3 * j + c];
   Rows3 rhs = Y.transpose() * Eigen::Map<const Rows3>(dense_c_.data(), M, 3);
-  rhs += lambda * Eigen::Map<const Rows3>(A, K, 3);
+  if (weight.empty())
+    rhs += lambda * Eigen::Map<const Rows3>(A, K, 3);
+  else
+    rhs += lambda * Eigen::Map<const Eigen::VectorXd>(weight.data(), K).asDiagonal() *
+           Eigen::Map<const Rows3>(A, K, 3);
   const Rows3 A_new = f_->dense->llt.solve(rhs);
   const Rows3 C_new = Y * A_new;
   if (!A_new.allFinite() || !C_new.allFinite())
@@ -381,8 +440,8 @@ int Fitter::fit_arrows(const double* target, double* A_out, double* C_out) {
   if (!all_finite(target, 3L * M)) return fail(HH_BAD_ARGUMENT, "target arrows are not finite");
   const int K = basis_->count;
   const double lambda = f_->lambda;
-  // Planar, as in the edit: X = L^-T L^-1 target in rs_ (x, y, z each M long), A = Y^T X in
-  // a_, Y A = target - lambda X in c_; plain loops over contiguous columns of L and rows of Y
+  // Planar, as in the edit: X = L^-T L^-1 target in rs_ (x, y, z each M long), A = W^-1 Y^T X
+  // in a_, Y A = target - lambda X in c_; plain loops over contiguous columns of L and rows of Y
   // (faster in WebAssembly than Eigen's triangular solve with three right-hand sides).
   double* __restrict xx = rs_.data();
   double* __restrict xy = xx + M;
@@ -440,6 +499,14 @@ int Fitter::fit_arrows(const double* target, double* A_out, double* C_out) {
       ax[k] += y0[k] * x0;
       ay[k] += y0[k] * u0;
       az[k] += y0[k] * v0;
+    }
+  }
+  const auto& inv_weight = f_->gram->inv_weight;  // empty: W = I
+  if (!inv_weight.empty()) {
+    for (int k = 0; k < K; ++k) {
+      ax[k] *= inv_weight[k];
+      ay[k] *= inv_weight[k];
+      az[k] *= inv_weight[k];
     }
   }
   double* __restrict cx = c_.data();
