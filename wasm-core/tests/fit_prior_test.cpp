@@ -192,9 +192,9 @@ TEST_CASE("fit prior (b): plate presets' fits are within 2% rms of the per-face 
       const Fit fit(prior);
       const double f = rms_relative(field_at(fit.from_zero(force), between), exact_force);
       const double t = rms_relative(field_at(fit.from_zero(torque), between), exact_torque);
-      MESSAGE(std::string(name) + (prior == HH_PRIOR_SMOOTH ? " smooth" : " paper")
-                                << ": force " << 100 * f << "% rms, torque " << 100 * t
-                                << "% rms");
+      const std::string label =
+          std::string(name) + (prior == HH_PRIOR_SMOOTH ? ", smooth" : ", paper");
+      MESSAGE(label << ": force " << 100 * f << "% rms, torque " << 100 * t << "% rms");
       if (prior == HH_PRIOR_SMOOTH) {
         CHECK(f < 0.02);
         CHECK(t < 0.02);
