@@ -11,6 +11,13 @@ export class CoreError extends Error {
 export const EDIT_OPS = { scale: 0, rotate: 1, set: 2, smooth: 3, reset: 4 } as const;
 export type EditOpName = keyof typeof EDIT_OPS;
 
+/**
+ * The fit's priors as the core numbers them (hh_fit_prior, model.md "A smoother fit"): the
+ * paper's w ≡ 1, or the degree weight w(l) = ((20 + l(l+1)) / 92)³.
+ */
+export const FIT_PRIORS = { paper: 0, smooth: 1 } as const;
+export type FitPriorName = keyof typeof FIT_PRIORS;
+
 export const SIM_PARAMS = 37;
 export const FRAME_VALUES = 23;
 export const SIM_ENDS = ['duration', 'ground', 'diverged'] as const;
@@ -116,18 +123,20 @@ export class HedgehogCore {
   }
 
   /**
-   * The fitter for (M, N, λ), kept for reuse: the most recently used MAX_FITTERS stay alive
-   * (each holds a factorisation of several MB in the core), older ones are destroyed.
+   * The fitter for (M, N, λ, prior), kept for reuse: the most recently used MAX_FITTERS stay
+   * alive (each holds a factorisation of several MB in the core), older ones are destroyed.
    */
-  fitter(samples: number, degree: number, lambda: number): Fitter {
-    const key = `${samples}/${degree}/${lambda}`;
+  fitter(samples: number, degree: number, lambda: number, prior: FitPriorName = 'paper'): Fitter {
+    const code = FIT_PRIORS[prior];
+    if (code === undefined) throw new CoreError(`unknown fit prior "${String(prior)}"`);
+    const key = `${samples}/${degree}/${lambda}/${prior}`;
     let fitter = this.fitters.get(key);
     if (fitter) {
       this.fitters.delete(key); // re-inserted below: the Map's order is the LRU order
     } else {
-      const handle = this.wasm._hh_fitter_create(samples, degree, lambda);
+      const handle = this.wasm._hh_fitter_create(samples, degree, lambda, code);
       if (handle <= 0) throw new CoreError(this.lastError());
-      fitter = new Fitter(this, handle, samples, degree, lambda);
+      fitter = new Fitter(this, handle, samples, degree, lambda, prior);
     }
     this.fitters.set(key, fitter);
     while (this.fitters.size > MAX_FITTERS) {
@@ -266,7 +275,7 @@ export class HedgehogCore {
   }
 }
 
-/** The regularised fit for one (M, N, λ): edits, the dense reference, fits from zero. */
+/** The regularised fit for one (M, N, λ, prior): edits, the dense reference, fits from zero. */
 export class Fitter {
   /** Set when the core evicted this fitter: ask core.fitter() for a live one. */
   destroyed = false;
@@ -277,13 +286,14 @@ export class Fitter {
     readonly samples: number,
     readonly degree: number,
     readonly lambda: number,
+    readonly prior: FitPriorName,
   ) {}
 
   edit(request: EditRequest): FieldState {
     return this.apply(request, false);
   }
 
-  /** The paper's dense form (eq. 3): the reference the fast form is checked against. */
+  /** The dense form (eq. 3, with the prior's W): the reference the fast form is checked against. */
   editDense(request: EditRequest): FieldState {
     return this.apply(request, true);
   }

@@ -33,7 +33,7 @@ export interface HedgehogWasm {
   _hh_field_eval(degree: number, coeffs: Ptr, dirs: Ptr, n: number, out: Ptr): number;
   _hh_samples(count: number, out: Ptr): number;
 
-  _hh_fitter_create(samples: number, degree: number, lambda: number): number;
+  _hh_fitter_create(samples: number, degree: number, lambda: number, prior: number): number;
   _hh_fitter_destroy(fitter: number): void;
   _hh_fitter_prepare(fitter: number): number;
   _hh_edit: EditFunction;
