@@ -1,0 +1,40 @@
+// A worker thread of `hedgehog scene` (scene-pool.ts): loads the WebAssembly core once, takes
+// the prepared scene as its workerData, and simulates the objects it is sent, one message
+// each (the object's index), replying with the object's frames.
+import { parentPort, workerData } from 'node:worker_threads';
+
+import { CoreError } from '../core/core.js';
+import { loadCore } from '../core/load-node.js';
+import { FRAME_STRIDE } from '../design/trajectory.js';
+import type { PreparedScene } from '../scene/run.js';
+import { simulateObject } from '../scene/run.js';
+
+/** The worker's reply for one object. */
+export type SceneWorkerReply =
+  | { index: number; frames: Float64Array; frameCount: number; end: string }
+  | { index: number; error: string; badInput: boolean };
+
+const port = parentPort;
+if (!port) throw new Error('scene-worker.ts runs as a worker thread');
+const prepared = workerData as PreparedScene;
+const core = await loadCore();
+port.on('message', (index: number) => {
+  try {
+    const result = simulateObject(core, prepared, index);
+    const frames = result.frames.slice(0, result.frameCount * FRAME_STRIDE);
+    const reply: SceneWorkerReply = {
+      index,
+      frames,
+      frameCount: result.frameCount,
+      end: result.end,
+    };
+    port.postMessage(reply, [frames.buffer]);
+  } catch (error) {
+    const reply: SceneWorkerReply = {
+      index,
+      error: error instanceof Error ? error.message : String(error),
+      badInput: error instanceof CoreError,
+    };
+    port.postMessage(reply);
+  }
+});

@@ -1,0 +1,122 @@
+// Running a scene: its objects drawn (objects.ts), each one's design fall simulated (here, or by
+// a pool of workers through the same simulateObject), and the results in object order. Every
+// object depends on the scene and its own draws only, so the result is the same for a seed
+// whatever runs the objects and in whichever order they finish.
+import type { HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.js';
+import type { Trajectory } from '../design/trajectory.js';
+import type { Design } from '../design/types.js';
+import { bodyMesh, scaledMesh } from '../engine/body-mesh.js';
+import { localBodyMesh } from '../engine/mesh-import.js';
+import type { AssetSource } from '../engine/preset-library.js';
+import { simulateRaw, toTrajectory } from '../engine/simulation.js';
+import { designBodyKind } from './body-kind.js';
+import type { ObjectDraw } from './objects.js';
+import { drawObjects, objectDesign } from './objects.js';
+import type { BodyKind, Scene } from './scene.js';
+import { checkSceneObjects } from './validate.js';
+
+/** A scene ready to run: what every object needs, plain data (it crosses to workers). */
+export interface PreparedScene {
+  scene: Scene;
+  /** Per design: how its body scales (body-kind.ts). */
+  kinds: BodyKind[];
+  /**
+   * Per design: its mesh before body.meshScale (null: none, the centre of mass touches).
+   * A stand-in box (a mesh file not at hand) is made from each object's own mass and inertia.
+   */
+  meshes: (TriangleMesh | null)[];
+  /** Per design: whether its mesh is the stand-in box of its body (mesh-import.ts). */
+  standIn: boolean[];
+  draws: ObjectDraw[];
+}
+
+/** The scene's designs' materials and meshes, its objects checked at the extreme sizes, drawn. */
+export async function prepareScene(
+  core: HedgehogCore,
+  source: AssetSource,
+  scene: Scene,
+): Promise<PreparedScene> {
+  const kinds: BodyKind[] = [];
+  const meshes: (TriangleMesh | null)[] = [];
+  const standIn: boolean[] = [];
+  for (const entry of scene.designs) {
+    kinds.push(await designBodyKind(core, source, entry));
+    const unit = { ...entry.design, body: { ...entry.design.body, meshScale: 1 } };
+    meshes.push(await bodyMesh(core, source, unit));
+    standIn.push(localBodyMesh(entry.design)?.placeholder === true);
+  }
+  checkSceneObjects(scene, kinds);
+  return { scene, kinds, meshes, standIn, draws: drawObjects(scene) };
+}
+
+/** Object i's design (formats.md: an ordinary design whose simulate gives its frames). */
+export function preparedObjectDesign(prepared: PreparedScene, index: number): Design {
+  const draw = prepared.draws[index];
+  return objectDesign(prepared.scene, draw, prepared.kinds[draw.design]);
+}
+
+/**
+ * Object i's fall: its design simulated with the contact vertices `hedgehog simulate` uses
+ * for that design (its design's mesh scaled by its body.meshScale, engine/body-mesh.ts).
+ */
+export function simulateObject(
+  core: HedgehogCore,
+  prepared: PreparedScene,
+  index: number,
+): SimulationResult {
+  const design = preparedObjectDesign(prepared, index);
+  const j = prepared.draws[index].design;
+  const mesh = prepared.standIn[j] ? localBodyMesh(design)!.mesh : prepared.meshes[j];
+  return simulateRaw(core, design, {
+    contactVertices: mesh ? scaledMesh(mesh, design.body.meshScale).vertices : undefined,
+  });
+}
+
+export interface SceneObject {
+  draw: ObjectDraw;
+  design: Design;
+  trajectory: Trajectory;
+}
+
+export interface SceneRun {
+  prepared: PreparedScene;
+  objects: SceneObject[];
+}
+
+/** Runs objects: resolves with each one's simulation result, in the order of `indices`. */
+export type ObjectRunner = (
+  indices: readonly number[],
+  onDone: (index: number) => void,
+) => Promise<SimulationResult[]>;
+
+/** The runner of this thread: one object after the other on `core`. */
+export function inThreadRunner(core: HedgehogCore, prepared: PreparedScene): ObjectRunner {
+  return async (indices, onDone) =>
+    indices.map((i) => {
+      const result = simulateObject(core, prepared, i);
+      onDone(i);
+      return result;
+    });
+}
+
+export interface RunOptions {
+  /** Called as objects finish: how many are done, of how many. */
+  onProgress?: (done: number, total: number) => void;
+}
+
+/** Every object of the prepared scene run by `runner`, in object order. */
+export async function runScene(
+  prepared: PreparedScene,
+  runner: ObjectRunner,
+  options: RunOptions = {},
+): Promise<SceneRun> {
+  const total = prepared.draws.length;
+  let done = 0;
+  const indices = prepared.draws.map((d) => d.index);
+  const results = await runner(indices, () => options.onProgress?.(++done, total));
+  const objects = prepared.draws.map((draw, i) => {
+    const design = preparedObjectDesign(prepared, i);
+    return { draw, design, trajectory: toTrajectory(design, results[i]) };
+  });
+  return { prepared, objects };
+}
