@@ -11,6 +11,7 @@ import { editCommand, evalCommand, presetCommand, simulateCommand } from './comm
 import { linkCommand } from './link-command.js';
 import { ensembleCommand } from './ensemble-command.js';
 import { statsCommand } from './stats-command.js';
+import { sceneCommand } from './scene-command.js';
 
 const USAGE = `usage: hedgehog <command> [options]
   preset NAME [-o design.json]          a preset's design (--list lists them)
@@ -24,6 +25,8 @@ const USAGE = `usage: hedgehog <command> [options]
   stats design.json                     the fall's motion statistics
   ensemble design.json [--count 32] [--seed 1] [--tilt 10] [--spin 0] [--throw 0]
                                         falls from perturbed starts
+  scene scene.json [-o out.glb|out.json|out.csv] [--threads N]
+                                        many bodies falling together (a scene file)
   link design.json [--base URL]         the design's share link
   link --decode LINK [-o design.json]   the design a share link holds
   bench [--json]                        benchmark figures (targets.md)
@@ -39,6 +42,7 @@ const COMMANDS = {
   bench: benchCommand,
   stats: statsCommand,
   ensemble: ensembleCommand,
+  scene: sceneCommand,
 } as const;
 
 function isBadInput(error: unknown): boolean {
