@@ -1,5 +1,6 @@
-// Every shipped preset: a valid design whose fast simulation matches the definition
-// integrated with a 1e-5 s step, and a sphere whose terminal speed is the analytic one.
+// Every shipped preset: a valid design built with the smooth prior whose fast simulation
+// matches the definition integrated with a 1e-5 s step, and a sphere with isotropic drag whose
+// terminal speed is a real ball's.
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import type { HedgehogCore } from '../../web/core/core.js';
@@ -43,8 +44,14 @@ describe.each(PRESET_NAMES)('preset %s', (name) => {
     let worstOrientation = 0;
     fast.frames.forEach((frame, i) => {
       const ref = reference.frames[i];
-      worstPosition = Math.max(worstPosition, Math.hypot(...frame.position.map((x, c) => x - ref.position[c])));
-      worstOrientation = Math.max(worstOrientation, quaternionDistance(frame.orientation, ref.orientation));
+      worstPosition = Math.max(
+        worstPosition,
+        Math.hypot(...frame.position.map((x, c) => x - ref.position[c])),
+      );
+      worstOrientation = Math.max(
+        worstOrientation,
+        quaternionDistance(frame.orientation, ref.orientation),
+      );
     });
     expect(worstPosition).toBeLessThan(1e-3);
     expect(worstOrientation).toBeLessThan(1e-3);
@@ -54,24 +61,77 @@ describe.each(PRESET_NAMES)('preset %s', (name) => {
   });
 });
 
+/** n random unit directions (x y z rows) from a seeded generator. */
+function randomDirections(n: number, seed: number): Float64Array {
+  let state = seed >>> 0;
+  const uniform = () => {
+    state = (Math.imul(state, 1664525) + 1013904223) >>> 0; // LCG, enough for directions
+    return (state + 0.5) / 2 ** 32;
+  };
+  const out = new Float64Array(3 * n);
+  for (let i = 0; i < n; i++) {
+    const z = 2 * uniform() - 1;
+    const phi = 2 * Math.PI * uniform();
+    const r = Math.sqrt(1 - z * z);
+    out.set([r * Math.cos(phi), r * Math.sin(phi), z], 3 * i);
+  }
+  return out;
+}
+
+describe.each(PRESET_NAMES)('preset %s fit', (name) => {
+  it('is built with the smooth prior and says so in its design', () => {
+    expect(presets.get(name)!.fit.prior).toBe('smooth');
+  });
+});
+
 describe('sphere preset', () => {
-  it('reaches the analytic terminal speed sqrt(2 m g / (rho C_D pi r^2)) for its own C_D, within 1%', async () => {
+  it('has isotropic drag: |c_F| within 2% (max - min over mean) over 4000 random directions, along the wind', () => {
     const sphere = presets.get('sphere')!;
-    const trajectory = simulateDesign(core, sphere, {
-      contactVertices: await contactVertices(core, publicAssets, sphere),
-    });
+    const dirs = randomDirections(4000, 2024);
+    const field = core.fieldEval(sphere.degree, sphere.force.coefficients.flat(), dirs);
+    let lo = Infinity;
+    let hi = 0;
+    let sum = 0;
+    let worstAngle = 0;
+    for (let i = 0; i < 4000; i++) {
+      const f = field.subarray(3 * i, 3 * i + 3);
+      const m = Math.hypot(f[0], f[1], f[2]);
+      lo = Math.min(lo, m);
+      hi = Math.max(hi, m);
+      sum += m;
+      const along = (f[0] * dirs[3 * i] + f[1] * dirs[3 * i + 1] + f[2] * dirs[3 * i + 2]) / m;
+      worstAngle = Math.max(worstAngle, Math.acos(Math.min(1, along)));
+    }
+    expect((hi - lo) / (sum / 4000)).toBeLessThan(0.02);
+    expect(worstAngle).toBeLessThan(0.02); // rad: drag, no side force
+  });
+
+  it("falls at a real ball's terminal speed: within 5% of sqrt(2 m g / (rho 0.47 pi r^2)), within 1% of its own field's", async () => {
+    const sphere = presets.get('sphere')!;
+    const vertices = await contactVertices(core, publicAssets, sphere);
+    if (!vertices) throw new Error('the sphere preset has a mesh');
+    let radius = 0;
+    for (let i = 0; i < vertices.length; i += 3) {
+      radius = Math.max(radius, Math.hypot(vertices[i], vertices[i + 1], vertices[i + 2]));
+    }
+    const trajectory = simulateDesign(core, sphere, { contactVertices: vertices });
     expect(trajectory.end).toBe('ground');
     const last = trajectory.frames[trajectory.frames.length - 1];
-    // The drag area C_D pi r^2 of the sphere's own field, at the wind it falls through.
-    const field = core.fieldEval(sphere.degree, sphere.force.coefficients.flat(), last.windDirection);
-    const dragArea = Math.hypot(field[0], field[1], field[2]);
-    const g = Math.hypot(...sphere.gravity);
-    const analytic = Math.sqrt((2 * sphere.body.mass * g) / (sphere.air.density * dragArea));
     const speed = Math.hypot(...last.velocity);
-    expect(Math.abs(speed - analytic) / analytic).toBeLessThan(0.01);
-    // Isotropic drag: the force is along the wind, so the fall stays close to vertical (the
-    // N = 30 fit from 500 samples rings between samples: a few cm of drift over 10 m).
+    const g = Math.hypot(...sphere.gravity);
+    const weight = 2 * sphere.body.mass * g;
+    const real = Math.sqrt(weight / (sphere.air.density * 0.47 * Math.PI * radius * radius));
+    expect(Math.abs(speed - real) / real).toBeLessThan(0.05);
+    // The drag area of the sphere's own field, at the wind it falls through.
+    const field = core.fieldEval(
+      sphere.degree,
+      sphere.force.coefficients.flat(),
+      last.windDirection,
+    );
+    const own = Math.sqrt(weight / (sphere.air.density * Math.hypot(field[0], field[1], field[2])));
+    expect(Math.abs(speed - own) / own).toBeLessThan(0.01);
+    // Isotropic drag: the force is along the wind, so the fall stays vertical.
     const height = sphere.initial.position[1] - sphere.sim.ground;
-    expect(Math.hypot(last.position[0], last.position[2])).toBeLessThan(0.02 * height);
+    expect(Math.hypot(last.position[0], last.position[2])).toBeLessThan(0.002 * height);
   });
 });

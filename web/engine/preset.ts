@@ -1,10 +1,12 @@
 // A preset file (public/presets/NAME.json) and its mesh turned into a design: mass and
 // inertia from the geometry (plus any point masses), the mesh centred on the centre of mass,
-// both fields sampled by the per-face model and fitted from A = 0 (model.md, "Presets").
+// both fields sampled by the per-face model (scaled for bluff solids) and fitted from A = 0
+// with the preset's prior (model.md, "Presets from geometry", "A smoother fit").
 import type { HedgehogCore, TriangleMesh } from '../core/core.js';
 import { DEFAULTS } from '../design/defaults.js';
 import type { Design, Vec3 } from '../design/types.js';
 import { parseDesign } from '../design/validate.js';
+import { bluffBodyScale } from './bluff-body.js';
 import { rows } from './fields.js';
 
 export interface PresetSpec {
@@ -16,8 +18,18 @@ export interface PresetSpec {
   /** Multiplies the mesh's c_rot: one factor for all axes, or [sx, sy, sz] per body axis. */
   rotationalDragScale?: number | Vec3;
   smoothing?: { strength: number; passes: number } | null;
+  /** Bluff solids: both sampled loads scaled to this mean drag coefficient (bluff-body.ts). */
+  bluffBody?: { dragCoefficient: number } | null;
+  /**
+   * Design sections merged over the computed design, key by key (the file's keys pass through
+   * to the design): `fit` (the prior the fields are fitted with; the paper's where absent),
+   * `initial`, `sim`, and `air` and `body` beside the values computed from the mesh.
+   */
+  fit?: Partial<Design['fit']>;
   initial?: Partial<Design['initial']>;
   sim?: Partial<Design['sim']>;
+  air?: Partial<Design['air']>;
+  body?: Partial<Design['body']>;
   notes?: string;
 }
 
@@ -64,9 +76,18 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
   const degree = DEFAULTS.degree;
   const lambda = DEFAULTS.lambda;
   const sampled = core.sampleMeshFields(body.mesh, spec.material.kind === 'solid', samples);
-  const fitter = core.fitter(samples, degree, lambda);
-  const fit = (target: Float64Array) => {
-    let state = fitter.fitArrows(target);
+  const fit = { ...structuredClone(DEFAULTS.fit), ...structuredClone(spec.fit ?? {}) };
+  const fitter = core.fitter(samples, degree, lambda, fit.prior);
+  const bluff = spec.bluffBody
+    ? bluffBodyScale(
+        body.mesh,
+        sampled.force,
+        core.samples(samples),
+        spec.bluffBody.dragCoefficient,
+      )
+    : 1;
+  const fitField = (sampledField: Float64Array) => {
+    let state = fitter.fitArrows(sampledField.map((x) => x * bluff));
     const smoothing = spec.smoothing;
     if (smoothing && smoothing.strength > 0) {
       const all = Array.from({ length: samples }, (_, i) => i);
@@ -82,8 +103,8 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
     }
     return rows(state.coefficients);
   };
-  const force = fit(sampled.force);
-  const torque = fit(sampled.torque);
+  const force = fitField(sampled.force);
+  const torque = fitField(sampled.torque);
   const given = spec.rotationalDragScale ?? 1;
   const scale: Vec3 = typeof given === 'number' ? [given, given, given] : given;
   // Through the validator: the preset file's numbers are checked and normalised (a unit
@@ -95,15 +116,22 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
     degree,
     samples,
     lambda,
-    body: { mass: body.mass, inertia: body.inertia, mesh: `preset:${spec.name}` },
+    body: {
+      mass: body.mass,
+      inertia: body.inertia,
+      mesh: `preset:${spec.name}`,
+      ...structuredClone(spec.body ?? {}),
+    },
     air: {
       density: DEFAULTS.air.density,
       wind: [...DEFAULTS.air.wind] as Vec3,
       rotationalDrag: sampled.rotationalDrag.map((c, i) => c * scale[i]) as Vec3,
+      ...structuredClone(spec.air ?? {}),
     },
     gravity: [...DEFAULTS.gravity] as Vec3,
     initial: { ...structuredClone(DEFAULTS.initial), ...structuredClone(spec.initial ?? {}) },
     sim: { ...DEFAULTS.sim, ...(spec.sim ?? {}) },
+    fit,
     force: { coefficients: force },
     torque: { coefficients: torque },
     origin: { force: structuredClone(force), torque: structuredClone(torque) },
