@@ -1,11 +1,14 @@
 // The shipped presets (public/presets/*.json with meshes in public/meshes/) read through an
-// asset source, so the same code serves the CLI (files) and the browser (fetch).
+// asset source, so the same code serves the CLI (files) and the browser (fetch). A preset's
+// design comes from the build's precomputed file (preset-fitted.ts) when it was made from the
+// same preset file and mesh, else it is computed here (sampled and fitted, ~0.2 s).
 import type { HedgehogCore, TriangleMesh } from '../core/core.js';
 import { InputError } from '../design/errors.js';
 import type { Design } from '../design/types.js';
 import { parseObj } from './obj-mesh.js';
 import { presetDesign } from './preset.js';
 import type { PresetSpec } from './preset.js';
+import { fittedPresetPath, presetSourceHash, readFittedPreset } from './preset-fitted.js';
 
 /** Reads a text asset by its path relative to public/. */
 export interface AssetSource {
@@ -27,15 +30,53 @@ export function isPresetName(name: string): name is PresetName {
   return (PRESET_NAMES as readonly string[]).includes(name);
 }
 
-export async function loadPresetSpec(source: AssetSource, name: string): Promise<PresetSpec> {
+function checkedName(name: string): PresetName {
   if (!isPresetName(name)) {
     throw new InputError(`unknown preset "${name}" (presets: ${PRESET_NAMES.join(', ')})`, '');
   }
-  return JSON.parse(await source.readText(`presets/${name}.json`)) as PresetSpec;
+  return name;
+}
+
+export async function loadPresetSpec(source: AssetSource, name: string): Promise<PresetSpec> {
+  return JSON.parse(await source.readText(`presets/${checkedName(name)}.json`)) as PresetSpec;
 }
 
 export async function loadPresetMesh(source: AssetSource, spec: PresetSpec): Promise<TriangleMesh> {
   return parseObj(await source.readText(spec.mesh));
+}
+
+/** A preset's file, its mesh (as in the OBJ, not yet centred) and its design. */
+export interface LoadedPreset {
+  spec: PresetSpec;
+  mesh: TriangleMesh;
+  design: Design;
+  /** Whether the design is the build's precomputed one (else computed just now). */
+  precomputed: boolean;
+}
+
+/** The preset's inputs and the hash that names them (preset-fitted.ts). */
+export async function loadPresetSources(source: AssetSource, name: string) {
+  const specText = await source.readText(`presets/${checkedName(name)}.json`);
+  const spec = JSON.parse(specText) as PresetSpec;
+  const meshText = await source.readText(spec.mesh);
+  return { spec, mesh: parseObj(meshText), hash: presetSourceHash(specText, meshText) };
+}
+
+/** A preset's design: the precomputed one where it matches its inputs, else computed. */
+export async function loadPreset(
+  core: HedgehogCore,
+  source: AssetSource,
+  name: string,
+): Promise<LoadedPreset> {
+  const { spec, mesh, hash } = await loadPresetSources(source, name);
+  let fitted: Design | null = null;
+  try {
+    fitted = readFittedPreset(await source.readText(fittedPresetPath(name)), hash);
+  } catch {
+    fitted = null; // not built (a fresh clone before the build): computed below
+  }
+  const design = fitted ?? presetDesign(core, spec, mesh);
+  return { spec, mesh, design, precomputed: fitted !== null };
 }
 
 export async function buildPreset(
@@ -43,6 +84,5 @@ export async function buildPreset(
   source: AssetSource,
   name: string,
 ): Promise<Design> {
-  const spec = await loadPresetSpec(source, name);
-  return presetDesign(core, spec, await loadPresetMesh(source, spec));
+  return (await loadPreset(core, source, name)).design;
 }
