@@ -11,6 +11,7 @@ import { editCommand, evalCommand, presetCommand, simulateCommand } from './comm
 import { linkCommand } from './link-command.js';
 import { ensembleCommand } from './ensemble-command.js';
 import { statsCommand } from './stats-command.js';
+import { landCommand } from './land-command.js';
 import { sceneCommand } from './scene-command.js';
 
 const USAGE = `usage: hedgehog <command> [options]
@@ -27,6 +28,8 @@ const USAGE = `usage: hedgehog <command> [options]
                                         falls from perturbed starts
   scene scene.json [-o out.glb|out.json|out.csv] [--threads N]
                                         many bodies falling together (a scene file)
+  land design.json --at X,Z [--time T] [--free tilt,spin,throw,wind-seed] [--tol 0.02]
+       [-o out.json]                    a start that lands there (one params entry)
   link design.json [--base URL]         the design's share link
   link --decode LINK [-o design.json]   the design a share link holds
   bench [--json]                        benchmark figures (targets.md)
@@ -42,6 +45,7 @@ const COMMANDS = {
   bench: benchCommand,
   stats: statsCommand,
   ensemble: ensembleCommand,
+  land: landCommand,
   scene: sceneCommand,
 } as const;
 
