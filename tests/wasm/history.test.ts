@@ -5,10 +5,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
 import { designToJson } from '../../web/design/serialize.js';
-import type { Design, HistoryEntry } from '../../web/design/types.js';
+import type { Design, FieldEdit } from '../../web/design/types.js';
 import { parseDesignText } from '../../web/design/validate.js';
 import { publicAssets } from '../../web/cli/io.js';
-import { applyEdit, replayHistory } from '../../web/engine/editing.js';
+import { applyEdit, replayHistory } from '../../web/engine/design-document.js';
 import { flat, relativeError } from '../../web/engine/fields.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
 
@@ -20,8 +20,8 @@ beforeAll(async () => {
 });
 
 /** 20 edits of every kind on both fields, some with their own λ. */
-function twentyEdits(): HistoryEntry[] {
-  const ops: HistoryEntry[] = [
+function twentyEdits(): FieldEdit[] {
+  const ops: FieldEdit[] = [
     { field: 'force', op: 'scale', indices: [], factor: 1.6 },
     { field: 'torque', op: 'rotate', indices: [], axis: [0, 0, 1], angle: 0.7 },
     { field: 'force', op: 'set', indices: [], vector: [0.001, 0.002, -0.0005] },
@@ -32,7 +32,7 @@ function twentyEdits(): HistoryEntry[] {
     const base = ops[n % ops.length];
     const first = (37 * n) % 460;
     const indices = Array.from({ length: 12 + (n % 5) * 7 }, (_, i) => first + i);
-    const entry: HistoryEntry = {
+    const entry: FieldEdit = {
       ...structuredClone(base),
       field: n % 2 ? 'torque' : base.field,
       indices,

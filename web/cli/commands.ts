@@ -4,21 +4,40 @@ import type { HedgehogCore } from '../core/core.js';
 import { InputError } from '../design/errors.js';
 import { designToJson } from '../design/serialize.js';
 import { trajectoryToCsv, trajectoryToJson } from '../design/trajectory.js';
+import { parseJsonText } from '../design/json-text.js';
 import type { Design } from '../design/types.js';
-import { parseDesignText, parseEdit } from '../design/validate.js';
-import { applyEdit } from '../engine/editing.js';
+import { parseDesignText } from '../design/validate.js';
+import type { OpenedDocument } from '../engine/design-document.js';
+import { DesignDocument } from '../engine/design-document.js';
 import { rows } from '../engine/fields.js';
 import { buildPreset, PRESET_NAMES } from '../engine/preset-library.js';
-import { contactVertices } from '../engine/body-mesh.js';
-import { bodyMesh } from '../engine/body-mesh.js';
 import { motionToGlb } from '../share/gltf-export.js';
-import { simulateDesign } from '../engine/simulation.js';
+import { toTrajectory } from '../engine/simulation.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
 import { publicAssets, readInput, writeOutput } from './io.js';
 
 function readDesign(path: string | undefined): Design {
   if (!path) throw new UsageError('a design file is needed');
   return parseDesignText(readInput(path, 'design'));
+}
+
+/**
+ * A design file opened as the editor opens it (engine/design-document.ts): checked, its
+ * preset's values where it lacks them, its mesh, its history replayed. Notes go to stderr.
+ */
+export async function readDocument(
+  core: HedgehogCore,
+  path: string | undefined,
+  command: string,
+): Promise<DesignDocument> {
+  if (!path) throw new UsageError('a design file is needed');
+  const opened: OpenedDocument = await DesignDocument.read(
+    core,
+    publicAssets,
+    parseJsonText(readInput(path, 'design'), 'design'),
+  );
+  for (const note of opened.notes) process.stderr.write(`hedgehog ${command}: ${note}\n`);
+  return opened.document;
 }
 
 export async function presetCommand(core: HedgehogCore, argv: string[]): Promise<void> {
@@ -75,35 +94,45 @@ export async function evalCommand(core: HedgehogCore, argv: string[]): Promise<v
 
 export async function editCommand(core: HedgehogCore, argv: string[]): Promise<void> {
   const args = parseArgs(argv, ['--op', '-o']);
-  const design = readDesign(args.positionals[0]);
   const opPath = stringOption(args, '--op');
-  if (!opPath)
+  if (!args.positionals[0] || !opPath) {
     throw new UsageError('usage: hedgehog edit design.json --op edit.json [-o out.json]');
-  let raw: unknown;
-  try {
-    raw = JSON.parse(readInput(opPath, 'edit'));
-  } catch (error) {
-    if (error instanceof UsageError) throw error;
-    throw new InputError(`edit: not JSON (${(error as Error).message})`, 'edit');
   }
-  const entry = parseEdit(raw, design.samples);
-  writeOutput(stringOption(args, '-o'), designToJson(applyEdit(core, design, entry)));
+  const document = await readDocument(core, args.positionals[0], 'edit');
+  // One history entry: a field edit or a params entry, checked as the design's own keys.
+  const entry = parseJsonText(readInput(opPath, 'edit'), 'edit');
+  if (document.commit([entry]).length === 0) {
+    process.stderr.write('hedgehog edit: the entry changes nothing; no history entry added\n');
+  }
+  writeOutput(stringOption(args, '-o'), designToJson(document.designAt()));
 }
 
 export async function simulateCommand(core: HedgehogCore, argv: string[]): Promise<void> {
   const args = parseArgs(argv, ['-o'], ['--exact']);
-  const design = readDesign(args.positionals[0]);
   const out = stringOption(args, '-o');
   const format = out?.toLowerCase().match(/\.(json|csv|glb)$/)?.[1] ?? (out ? undefined : 'json');
   if (!format) throw new UsageError(`-o ${out}: the output must end in .json, .csv or .glb`);
-  const trajectory = simulateDesign(core, design, {
-    contactVertices: await contactVertices(core, publicAssets, design),
-    exact: args.options.has('--exact'),
-  });
+  const document = await readDocument(core, args.positionals[0], 'simulate');
+  const design = document.designAt();
+  const result = args.options.has('--exact')
+    ? document.simulate(document.fieldsAt(), document.paramsAt(), true)
+    : document.fallAt();
+  const trajectory = toTrajectory(design, result);
+  // A diverged run is still a result: its frames up to the divergence, and why, on stderr.
+  if (result.end === 'diverged') {
+    const note = (result as { note?: unknown }).note;
+    const why = typeof note === 'string' && note !== '' ? note : 'the state stopped being finite';
+    process.stderr.write(
+      `hedgehog simulate: the run diverged at t = ${lastTime(trajectory)} s: ${why}\n`,
+    );
+  }
   if (format === 'glb') {
-    const mesh = await bodyMesh(core, publicAssets, design);
-    writeOutput(out, motionToGlb(mesh, trajectory, { name: design.name }));
+    writeOutput(out, motionToGlb(document.mesh, trajectory, { name: design.name }));
     return;
   }
   writeOutput(out, format === 'csv' ? trajectoryToCsv(trajectory) : trajectoryToJson(trajectory));
+}
+
+function lastTime(trajectory: { frames: { t: number }[] }): number {
+  return trajectory.frames.length ? trajectory.frames[trajectory.frames.length - 1].t : 0;
 }

@@ -18,7 +18,7 @@ export type EditOpName = keyof typeof EDIT_OPS;
 export const FIT_PRIORS = { paper: 0, smooth: 1 } as const;
 export type FitPriorName = keyof typeof FIT_PRIORS;
 
-export const SIM_PARAMS = 37;
+export const SIM_PARAMS = 64;
 export const FRAME_VALUES = 23;
 export const SIM_ENDS = ['duration', 'ground', 'diverged'] as const;
 export type SimEnd = (typeof SIM_ENDS)[number];

@@ -4,9 +4,9 @@
 // that concern several keys at once (the step count of a run).
 import { MAX_LAMBDA, MAX_STEPS } from './limits.js';
 import type { LayoutValue } from './layout-values.js';
-import { putValueAt, readLayoutValue, valueAt } from './layout-values.js';
+import { flatValue, putValueAt, readLayoutValue, valueAt } from './layout-values.js';
 import { fail, readNumber, readString } from './readers.js';
-import { layoutField, SIM_FIELDS } from './sim-layout.js';
+import { layoutField, SIM_FIELDS, SIM_OFFSETS, SIM_PARAM_COUNT } from './sim-layout.js';
 import type { Design, FitPrior, HistoryEntry, ParamsEntry } from './types.js';
 import { isParamsEntry } from './types.js';
 
@@ -198,4 +198,25 @@ export function runSteps(duration: number, fps: number, dt: number): number {
   const intervals = Math.floor(duration * fps + 1e-6);
   const perFrame = Math.max(1, Math.ceil(1 / fps / dt - 1e-9));
   return intervals * perFrame;
+}
+
+/** The packed simulation block of a state's parameters (every SIM_FIELDS key at its offset). */
+export function packParams(state: ParamState): Float64Array {
+  const block = new Float64Array(SIM_PARAM_COUNT);
+  for (const f of SIM_FIELDS)
+    block.set(flatValue(f, state[f.key] as LayoutValue), SIM_OFFSETS[f.key]);
+  return block;
+}
+
+/** A state's parameters in the design's sections (only the parameter keys). */
+export function paramSections(state: ParamState): Record<string, unknown> {
+  const out: Record<string, unknown> = {
+    body: { addedMass: {} },
+    air: { gust: {} },
+    initial: {},
+    sim: {},
+    fit: {},
+  };
+  for (const key of PARAM_KEYS) putValueAt(out, key, copyValue(state[key]));
+  return out;
 }

@@ -7,7 +7,8 @@
 // = −S τ(d). A rotation Rot(a, θ) of the arrows becomes S Rot(a, θ) S = Rot(−S a, θ) for both
 // fields (the sign of an axial field cancels in a linear map); scale, smooth and reset keep
 // their parameters; set's vector becomes S v (force) or −S v (torque).
-import type { FieldName, HistoryEntry, Vec3 } from '../design/types.js';
+import type { FieldEdit, FieldName, HistoryEntry, Vec3 } from '../design/types.js';
+import { isParamsEntry } from '../design/types.js';
 import { symmetricEigen } from '../engine/symmetric-eigen.js';
 
 export interface SymmetryPlane {
@@ -92,13 +93,21 @@ export function mirrorMap(directions: Float64Array, normal: Vec3): Int32Array {
 /**
  * The mirrored copy of an edit: on the mirror images of its samples that it does not already
  * edit (a sample near the plane is edited once, not twice), with the same weights and the
- * reflected parameters; null where no sample is left.
+ * reflected parameters; null where no sample is left (and for a change of parameters, which
+ * has no samples).
  */
+export function mirrorEntry(entry: FieldEdit, normal: Vec3, map: Int32Array): FieldEdit | null;
+export function mirrorEntry(
+  entry: HistoryEntry,
+  normal: Vec3,
+  map: Int32Array,
+): HistoryEntry | null;
 export function mirrorEntry(
   entry: HistoryEntry,
   normal: Vec3,
   map: Int32Array,
 ): HistoryEntry | null {
+  if (isParamsEntry(entry)) return null;
   const own = new Set(entry.indices);
   const weights = new Map<number, number>();
   entry.indices.forEach((i, k) => {
@@ -109,7 +118,7 @@ export function mirrorEntry(
   });
   if (weights.size === 0) return null;
   const indices = [...weights.keys()];
-  const mirrored: HistoryEntry = { ...structuredClone(entry), indices };
+  const mirrored: FieldEdit = { ...structuredClone(entry), indices };
   delete mirrored.weights;
   const w = indices.map((j) => weights.get(j) as number);
   if (w.some((x) => x !== 1)) mirrored.weights = w;

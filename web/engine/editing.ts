@@ -1,9 +1,11 @@
-// Edits of a design (model.md "Edits"): one history entry applied by the core's fit, and the
-// whole history replayed from the origin. A design's arrows are computed from its
-// coefficients at the sample directions; they do not depend on λ.
-import type { EditRequest, FieldState, HedgehogCore } from '../core/core.js';
-import type { Design, FieldName, HistoryEntry } from '../design/types.js';
-import { flat, rows } from './fields.js';
+// Edits of a design's fields (model.md "Edits"): the arrows of a design's coefficients, and
+// one field edit applied by the core's fit with the λ and prior in effect at its place in the
+// history. The history itself (its replay, the parameters along it) is owned by
+// design-document.ts. A design's arrows are computed from its coefficients at the sample
+// directions; they do not depend on λ.
+import type { EditRequest, FieldState, Fitter, HedgehogCore } from '../core/core.js';
+import type { Design, FieldEdit, FitPrior } from '../design/types.js';
+import { flat } from './fields.js';
 
 export interface DesignFields {
   force: FieldState;
@@ -12,18 +14,41 @@ export interface DesignFields {
   originArrows: { force: Float64Array; torque: Float64Array };
 }
 
-export function arrowsOf(core: HedgehogCore, design: Design, coefficients: Float64Array) {
+/** The fit an edit is made with: λ and the prior (model.md "A smoother fit"). */
+export interface FitChoice {
+  lambda: number;
+  prior: FitPrior;
+}
+
+type Shape = Pick<Design, 'degree' | 'samples'>;
+
+export function arrowsOf(core: HedgehogCore, design: Shape, coefficients: Float64Array) {
   return core.fieldEval(design.degree, coefficients, core.samples(design.samples));
 }
 
+/** Both fields of the design's coefficients and the origin's arrows. */
 export function designFields(core: HedgehogCore, design: Design): DesignFields {
+  return fieldsOf(core, design, design.force.coefficients, design.torque.coefficients);
+}
+
+/** Both fields at the design's origin (where its history starts). */
+export function originFields(core: HedgehogCore, design: Design): DesignFields {
+  return fieldsOf(core, design, design.origin.force, design.origin.torque);
+}
+
+function fieldsOf(
+  core: HedgehogCore,
+  design: Design,
+  force: number[][],
+  torque: number[][],
+): DesignFields {
   const state = (c: number[][]): FieldState => {
     const coefficients = flat(c);
     return { coefficients, arrows: arrowsOf(core, design, coefficients) };
   };
   return {
-    force: state(design.force.coefficients),
-    torque: state(design.torque.coefficients),
+    force: state(force),
+    torque: state(torque),
     originArrows: {
       force: state(design.origin.force).arrows,
       torque: state(design.origin.torque).arrows,
@@ -31,7 +56,7 @@ export function designFields(core: HedgehogCore, design: Design): DesignFields {
   };
 }
 
-export function editParams(entry: HistoryEntry): number[] {
+export function editParams(entry: FieldEdit): number[] {
   switch (entry.op) {
     case 'scale':
       return [entry.factor as number];
@@ -46,48 +71,30 @@ export function editParams(entry: HistoryEntry): number[] {
   }
 }
 
-/** The new state of the entry's field after the edit (the fields are not changed). */
+/** The core's fitter for a design's shape and a fit choice. */
+export function fitterFor(core: HedgehogCore, design: Shape, fit: FitChoice): Fitter {
+  return core.fitter(design.samples, design.degree, fit.lambda, fit.prior);
+}
+
+/**
+ * The new state of the entry's field after the edit (the fields are not changed), fitted with
+ * the entry's own λ where it has one, else `fit`'s.
+ */
 export function applyEntry(
   core: HedgehogCore,
-  design: Design,
+  design: Shape,
   fields: DesignFields,
-  entry: HistoryEntry,
+  entry: FieldEdit,
+  fit: FitChoice,
 ): FieldState {
-  const field: FieldName = entry.field;
-  const lambda = entry.lambda ?? design.lambda;
   const request: EditRequest = {
     op: entry.op,
     params: editParams(entry),
     indices: entry.indices,
     weights: entry.weights,
-    coefficients: fields[field].coefficients,
-    arrows: fields[field].arrows,
-    originArrows: fields.originArrows[field],
+    coefficients: fields[entry.field].coefficients,
+    arrows: fields[entry.field].arrows,
+    originArrows: fields.originArrows[entry.field],
   };
-  return core.fitter(design.samples, design.degree, lambda).edit(request);
-}
-
-/** The design with one more edit: its field's coefficients refitted, the entry appended. */
-export function applyEdit(core: HedgehogCore, design: Design, entry: HistoryEntry): Design {
-  const fields = designFields(core, design);
-  const state = applyEntry(core, design, fields, entry);
-  return {
-    ...design,
-    [entry.field]: { ...design[entry.field], coefficients: rows(state.coefficients) },
-    history: [...design.history, structuredClone(entry)],
-  };
-}
-
-/** Replays the history from the origin: the coefficients it gives, flat K x 3 per field. */
-export function replayHistory(core: HedgehogCore, design: Design): DesignFields {
-  const start: Design = {
-    ...design,
-    force: { coefficients: design.origin.force },
-    torque: { coefficients: design.origin.torque },
-  };
-  const fields = designFields(core, start);
-  for (const entry of design.history) {
-    fields[entry.field] = applyEntry(core, design, fields, entry);
-  }
-  return fields;
+  return fitterFor(core, design, { ...fit, lambda: entry.lambda ?? fit.lambda }).edit(request);
 }

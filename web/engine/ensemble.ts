@@ -1,6 +1,6 @@
 // The "many worlds" view (Twigg & James 2007, cited by the paper): the same design dropped
 // from slightly perturbed starts. Perturbations are deterministic for a given seed.
-import { SIM_PARAMS } from '../core/core.js';
+import { SIM_OFFSETS, SIM_PARAM_COUNT } from '../design/sim-layout.js';
 
 /** A small deterministic generator (mulberry32): uniform in [0, 1), the same for a seed. */
 export function seededRandom(seed: number): () => number {
@@ -25,7 +25,7 @@ export function ensembleStarts(
   seed: number,
   tiltDegrees = 10,
 ) {
-  if (params.length !== SIM_PARAMS) throw new Error('ensembleStarts: bad parameter block');
+  if (params.length !== SIM_PARAM_COUNT) throw new Error('ensembleStarts: bad parameter block');
   const next = seededRandom(seed);
   const starts: Float64Array[] = [params.slice()];
   for (let i = 1; i < count; i++) {
@@ -35,13 +35,15 @@ export function ensembleStarts(
     // Tilt quaternion about the horizontal axis (cos h, 0, sin h), applied in world: t * q.
     const s = Math.sin(angle / 2);
     const t = [Math.cos(heading) * s, 0, Math.sin(heading) * s, Math.cos(angle / 2)];
-    const q = [p[23], p[24], p[25], p[26]];
-    p[23] = t[3] * q[0] + t[0] * q[3] + t[1] * q[2] - t[2] * q[1];
-    p[24] = t[3] * q[1] - t[0] * q[2] + t[1] * q[3] + t[2] * q[0];
-    p[25] = t[3] * q[2] + t[0] * q[1] - t[1] * q[0] + t[2] * q[3];
-    p[26] = t[3] * q[3] - t[0] * q[0] - t[1] * q[1] - t[2] * q[2];
-    p[20] += (next() * 2 - 1) * 0.05;
-    p[22] += (next() * 2 - 1) * 0.05;
+    const o = SIM_OFFSETS['initial.orientation'];
+    const q = [p[o], p[o + 1], p[o + 2], p[o + 3]];
+    p[o] = t[3] * q[0] + t[0] * q[3] + t[1] * q[2] - t[2] * q[1];
+    p[o + 1] = t[3] * q[1] - t[0] * q[2] + t[1] * q[3] + t[2] * q[0];
+    p[o + 2] = t[3] * q[2] + t[0] * q[1] - t[1] * q[0] + t[2] * q[3];
+    p[o + 3] = t[3] * q[3] - t[0] * q[0] - t[1] * q[1] - t[2] * q[2];
+    const x = SIM_OFFSETS['initial.position'];
+    p[x] += (next() * 2 - 1) * 0.05;
+    p[x + 2] += (next() * 2 - 1) * 0.05;
     starts.push(p);
   }
   return starts;

@@ -1,30 +1,16 @@
-// A design's falling motion: the core's simulation inputs packed from the design (layout of
-// hedgehog_api.h) and its frames unpacked into the trajectory of formats.md.
+// A design's falling motion: the core's simulation input packed from the design (the layout
+// of sim-layout.ts, generated into the core's sim_layout.h) and its frames unpacked into the
+// trajectory of formats.md.
 import type { HedgehogCore, SimulationResult } from '../core/core.js';
-import { SIM_PARAMS } from '../core/core.js';
+import { packSimulation } from '../design/layout-values.js';
 import { framesFromFlat } from '../design/trajectory.js';
 import type { Trajectory } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
 import { flat } from './fields.js';
 
+/** The packed simulation block of a design (every SIM_FIELDS key at its offset). */
 export function simulationParams(design: Design): Float64Array {
-  const { body, air, initial, sim } = design;
-  const p = new Float64Array(SIM_PARAMS);
-  p[0] = body.mass;
-  p.set(body.inertia.flat(), 1);
-  p[10] = air.density;
-  p.set(air.wind, 11);
-  p.set(air.rotationalDrag, 14);
-  p.set(design.gravity, 17);
-  p.set(initial.position, 20);
-  p.set(initial.orientation, 23);
-  p.set(initial.velocity, 27);
-  p.set(initial.angularVelocity, 30);
-  p[33] = sim.duration;
-  p[34] = sim.dt;
-  p[35] = sim.fps;
-  p[36] = sim.ground;
-  return p;
+  return packSimulation(design);
 }
 
 export interface SimulateOptions {

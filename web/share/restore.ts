@@ -1,10 +1,10 @@
-// A link's design made whole with the core (CLI and Node tests; the app does the same through
-// its worker): the preset's origin rebuilt where the link names one, the history replayed to
-// give the coefficients, and the link of a design with its origin named where it can be.
+// A link's design made whole with the core (CLI and Node tests; the app's worker opens links
+// through the same design document): the preset's origin rebuilt where the link names one, the
+// history replayed to give the coefficients, and the link of a design with its origin named
+// where it can be.
 import type { HedgehogCore } from '../core/core.js';
 import type { Design, Origin } from '../design/types.js';
-import { replayHistory } from '../engine/editing.js';
-import { rows } from '../engine/fields.js';
+import { DesignDocument } from '../engine/design-document.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { buildPreset } from '../engine/preset-library.js';
 import type { EncodeOptions, LinkContent, PresetOrigin } from './link.js';
@@ -32,45 +32,21 @@ export async function presetOrigin(
 }
 
 /**
- * The design of a link's content with `origin` put in (where the link names a preset) and the
- * coefficients at the cursor replayed. A fingerprint that differs from `origin`'s gives a
- * warning, not a refusal.
+ * The design at a link's cursor, its coefficients replayed (through the design document,
+ * which also serves the worker's openLink): the CLI's and the tests' restore.
  */
-export function completeDesign(
-  content: LinkContent,
-  origin: Origin | null,
-): { design: Design; warning: string | null } {
-  const design = structuredClone(content.design);
-  let warning: string | null = null;
-  if (content.presetOrigin) {
-    if (!origin) throw new Error('completeDesign: the preset origin is needed');
-    design.origin = { ...design.origin, force: origin.force, torque: origin.torque };
-    if (originFingerprint(origin) !== content.presetOrigin.fingerprint) {
-      warning =
-        `The preset "${content.presetOrigin.name}" has changed since this link was made; ` +
-        'its edits were replayed on the preset as it is now.';
-    }
-  }
-  design.force = { ...design.force, coefficients: design.origin.force.map((r) => [...r]) };
-  design.torque = { ...design.torque, coefficients: design.origin.torque.map((r) => [...r]) };
-  return { design, warning };
-}
-
 export async function restoreLink(
   core: HedgehogCore,
   assets: AssetSource,
   content: LinkContent,
 ): Promise<Restored> {
-  const origin = content.presetOrigin
-    ? (await presetOrigin(core, assets, content.presetOrigin.name)).origin
-    : null;
-  const { design: whole, warning } = completeDesign(content, origin);
-  const entries = whole.history;
-  const atCursor: Design = { ...whole, history: entries.slice(0, content.cursor) };
-  const fields = replayHistory(core, atCursor);
-  atCursor.force = { ...atCursor.force, coefficients: rows(fields.force.coefficients) };
-  atCursor.torque = { ...atCursor.torque, coefficients: rows(fields.torque.coefficients) };
-  return { design: atCursor, cursor: content.cursor, entries, warning };
+  const { document, notes } = await DesignDocument.fromLink(core, assets, content);
+  return {
+    design: document.designAt(),
+    cursor: document.cursor,
+    entries: document.history(),
+    warning: notes.length ? notes.join(' ') : null,
+  };
 }
 
 /** The link of a design, naming its preset's origin when the design's origin is today's. */

@@ -1,25 +1,11 @@
-// The history list: the origin and every edit, the current state marked, undone edits
+// The history list: the origin and every change (field edits and parameters), the current state marked, undone edits
 // greyed; a click jumps to that state.
-import type { HistoryEntry } from '../design/types.js';
+import { describeEntry } from '../design/history-text.js';
 import { stepBoundaries } from '../design/history-steps.js';
-import type { HistoryView } from '../worker/protocol.js';
+import { isParamsEntry } from '../design/types.js';
+import type { HistoryView } from '../design/view-model.js';
 
-export function describeEntry(entry: HistoryEntry): string {
-  const n = entry.indices.length;
-  const what = `${entry.field} · ${n} arrow${n === 1 ? '' : 's'}`;
-  switch (entry.op) {
-    case 'scale':
-      return `scale ×${(entry.factor ?? 1).toFixed(2)} · ${what}`;
-    case 'rotate':
-      return `rotate ${(((entry.angle ?? 0) * 180) / Math.PI).toFixed(0)}° · ${what}`;
-    case 'set':
-      return `set direction · ${what}`;
-    case 'smooth':
-      return `smooth ${(entry.strength ?? 0).toFixed(2)} · ${what}`;
-    case 'reset':
-      return `reset · ${what}`;
-  }
-}
+export { describeEntry };
 
 export class HistoryList {
   constructor(
@@ -27,7 +13,8 @@ export class HistoryList {
     private readonly onJump: (index: number) => void,
   ) {}
 
-  show(history: HistoryView, presetTitle: string): void {
+  /** `ground`: the ground height (m) a drop height is measured from. */
+  show(history: HistoryView, presetTitle: string, ground = 0): void {
     const items: HTMLLIElement[] = [];
     const item = (index: number, text: string) => {
       const li = document.createElement('li');
@@ -53,8 +40,9 @@ export class HistoryList {
     for (let s = 1; s < bounds.length; s++) {
       const first = history.entries[bounds[s - 1]];
       const rest = history.entries.slice(bounds[s - 1] + 1, bounds[s]);
-      const more = rest.reduce((n, e) => n + e.indices.length, 0);
-      item(bounds[s], describeEntry(first) + (rest.length ? ` · mirrored (+${more})` : ''));
+      const more = rest.reduce((n, e) => n + (isParamsEntry(e) ? 0 : e.indices.length), 0);
+      const text = describeEntry(first, ground);
+      item(bounds[s], text + (rest.length ? ` · mirrored (+${more})` : ''));
     }
     this.list.replaceChildren(...items);
     this.list.querySelector('.current')?.scrollIntoView({ block: 'nearest' });

@@ -1,6 +1,7 @@
 // Designs leaving and entering the page: share links (#d=…, "Copy link"), autosave of every
 // finished edit (localStorage), design files (save, open, drag and drop) and exports of the
 // fall (CSV, JSON, .glb). Text from a link or a file is data: shown with textContent only.
+import { DEFAULTS } from '../design/defaults.js';
 import { InputError } from '../design/errors.js';
 import { designToJson } from '../design/serialize.js';
 import { framesFromFlat, trajectoryToCsv, trajectoryToJson } from '../design/trajectory.js';
@@ -18,7 +19,6 @@ import {
   originFingerprint,
   presetNameOf,
 } from '../share/link.js';
-import { completeDesign } from '../share/restore.js';
 import type { App } from './app.js';
 import { askMeshImportOptions } from './mesh-import-dialog.js';
 import { describeError } from './messages.js';
@@ -114,7 +114,7 @@ export class ShareActions {
       return false;
     }
     try {
-      await this.openContent(result.content);
+      await this.openContent(text, result.content);
       return true;
     } catch (error) {
       this.app.messages.error(`This ${what} could not be opened: ${describeError(error)}`);
@@ -122,27 +122,22 @@ export class ShareActions {
     }
   }
 
-  private async openContent(content: LinkContent): Promise<void> {
+  /** Opens a link the page has checked (`content`): the worker restores it from `link`. */
+  private async openContent(link: string, content: LinkContent): Promise<void> {
     const client = this.app.client;
-    let origin = null;
-    if (content.presetOrigin) {
-      const name = content.presetOrigin.name;
-      await client.loadPreset(name);
-      const { design } = await client.getDesign();
-      origin = design.origin;
-      this.presets.set(name, { name, fingerprint: originFingerprint(origin) });
-    }
-    const { design, warning } = completeDesign(content, origin);
     // A link names an imported mesh only; this browser may have it from the autosave.
     const saved = savedMesh();
-    if (saved && design.body.mesh === saved.name && design.body.meshData === undefined) {
-      design.body.meshData = saved.data;
+    const local = saved && content.design.body.mesh === saved.name ? saved : undefined;
+    const loaded = await client.openLink(link, local);
+    if (content.presetOrigin) {
+      // The worker put today's origin of the preset in: links made from here may name it.
+      const { design } = await client.getDesign();
+      const name = content.presetOrigin.name;
+      this.presets.set(name, { name, fingerprint: originFingerprint(design.origin) });
     }
-    const loaded = await client.openDesign(design, content.cursor);
     this.app.open(loaded);
-    this.app.showPresetOf(design);
-    const notes = [warning, ...(loaded.notes ?? [])].filter(Boolean);
-    if (notes.length) this.app.messages.info(notes.join(' '));
+    this.app.showPresetOf(content.design);
+    if (loaded.notes?.length) this.app.messages.info(loaded.notes.join(' '));
   }
 
   /** After each finished change: the design and its history to localStorage. */
@@ -258,7 +253,7 @@ export class ShareActions {
       }
       const loaded = await this.app.client.importMesh(file.name, bytes, options);
       this.app.open(loaded);
-      this.app.showPresetOf({ body: { mass: 1, inertia: [], mesh: summary.fileName } });
+      this.app.showPresetOf({ body: { ...DEFAULTS.body, mesh: summary.fileName } });
       this.app.playback.time = 0;
       this.app.playback.playing = true;
       this.app.messages.info(

@@ -3,16 +3,8 @@
 // the worker dead when it crashes or stops answering.
 import type { Design, HistoryEntry } from '../design/types.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
-import type {
-  Calls,
-  CallType,
-  DesignParams,
-  Loaded,
-  MeshSummary,
-  Request,
-  Snapshot,
-  WorkerMessage,
-} from './protocol.js';
+import type { Loaded, MeshSummary, Snapshot } from '../design/view-model.js';
+import type { Calls, CallType, LocalMesh, ParamSet, Request, WorkerMessage } from './protocol.js';
 
 /** A request the worker refused or failed on; the design in the worker is unchanged. */
 export class WorkerError extends Error {
@@ -42,6 +34,7 @@ export const HANG_TIMEOUT_MS = 5_000;
 const LONG_CALLS: ReadonlySet<CallType> = new Set([
   'loadPreset',
   'openDesign',
+  'openLink',
   'inspectMesh',
   'importMesh',
 ]);
@@ -220,8 +213,14 @@ export class CoreClient {
     return this.call('getDesign', { withRedo });
   }
 
-  openDesign(design: Design, cursor?: number): Promise<Loaded> {
+  /** Opens a design file's content (checked by the worker; a refusal changes nothing). */
+  openDesign(design: Design | unknown, cursor?: number): Promise<Loaded> {
     return this.call('openDesign', { design, cursor });
+  }
+
+  /** Opens the design a share link holds; rejects with the link's message. */
+  openLink(link: string, localMesh?: LocalMesh): Promise<Loaded> {
+    return this.call('openLink', { link, localMesh });
   }
 
   /** Reads and checks a mesh file in the worker; rejects with the refusal's message. */
@@ -234,8 +233,12 @@ export class CoreClient {
     return this.call('importMesh', { fileName, bytes, options });
   }
 
-  setParams(params: Partial<DesignParams>): Promise<Snapshot> {
-    return this.call('setParams', { params });
+  /**
+   * Parameters changed (key paths of a params entry and their values): one undoable history
+   * entry; with `preview`, shown and not kept (a drag under way, committed at its end).
+   */
+  setParams(params: ParamSet, preview = false): Promise<Snapshot> {
+    return this.call('setParams', { params, preview });
   }
 
   private sendPreview(

@@ -1,48 +1,39 @@
-// The worker's state: the current design, its edit history with a cursor (undo/redo), the
-// stroke previews applied to the cursor's state without committing, and the fall of each state.
-import type { HedgehogCore } from '../core/core.js';
+// The worker's side of the editor: the open design document (engine/design-document.ts owns
+// the design, its history, cursor, caches and mesh) and the views' data made of it after every
+// request (snapshots, the sample directions, the body mesh). Mesh files are read and imported
+// here too, every check before the open document is replaced.
+import type { HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.js';
+import { DEFAULTS } from '../design/defaults.js';
+import { InputError } from '../design/errors.js';
+import type { ParamState } from '../design/params.js';
+import { paramSections } from '../design/params.js';
+import type { HistoryEntry } from '../design/types.js';
+import type {
+  BodyMesh,
+  Loaded,
+  MeshSummary,
+  PackedTrajectory,
+  ParameterView,
+  Snapshot,
+} from '../design/view-model.js';
+import type { OpenedDocument } from '../engine/design-document.js';
+import { DesignDocument } from '../engine/design-document.js';
 import type { DesignFields } from '../engine/editing.js';
-import { applyEntry, designFields } from '../engine/editing.js';
-import { rows } from '../engine/fields.js';
-import type { AssetSource } from '../engine/preset-library.js';
-import { loadPresetMesh, loadPresetSpec } from '../engine/preset-library.js';
-import { presetBody, presetDesign } from '../engine/preset.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
 import {
   importDesign,
-  localBodyMesh,
   MAX_IMPORT_BYTES,
   MeshError,
   readMeshFile,
   suggestedScale,
 } from '../engine/mesh-import.js';
-import { simulationParams } from '../engine/simulation.js';
-import { DEFAULTS } from '../design/defaults.js';
-import { InputError } from '../design/errors.js';
-import { freshGroup, GROUP_KEY, stepAfter, stepBefore } from '../design/history-steps.js';
-import type { Design, HistoryEntry, Vec3 } from '../design/types.js';
-import { parseDesign, parseEdit } from '../design/validate.js';
-import { eulerDegreesFromQuaternion, quaternionFromEulerDegrees } from './orientation.js';
-import type {
-  BodyMesh,
-  DesignParams,
-  Loaded,
-  MeshSummary,
-  PackedTrajectory,
-  Snapshot,
-} from './protocol.js';
-
-/** States kept beyond this many are dropped (all but every tenth) and replayed on demand. */
-const MAX_CACHED_STATES = 120;
+import type { AssetSource } from '../engine/preset-library.js';
+import { decodeLink } from '../share/link.js';
+import type { Design } from '../design/types.js';
+import type { LocalMesh } from './protocol.js';
 
 export class DesignSession {
-  private design: Design | null = null;
-  private entries: HistoryEntry[] = [];
-  private cursor = 0;
-  /** states[i]: both fields after the first i entries (sparse beyond MAX_CACHED_STATES). */
-  private states: (DesignFields | undefined)[] = [];
-  private falls: (PackedTrajectory | undefined)[] = [];
-  private contact: Float64Array | undefined;
+  private document: DesignDocument | null = null;
   private revision = 0;
 
   constructor(
@@ -52,45 +43,34 @@ export class DesignSession {
 
   /** Replaces the design by a preset's; on failure the current design is kept. */
   async loadPreset(name: string): Promise<Loaded> {
-    const spec = await loadPresetSpec(this.assets, name);
-    const mesh = await loadPresetMesh(this.assets, spec);
-    const design = presetDesign(this.core, spec, mesh);
-    const body = presetBody(this.core, spec, mesh);
-    return this.open(design, {
-      vertices: body.mesh.vertices,
-      triangles: Uint32Array.from(body.mesh.triangles),
+    return this.show({
+      document: await DesignDocument.fromPreset(this.core, this.assets, name),
+      notes: [],
     });
   }
 
   /**
-   * Opens a design file: the mesh of its preset (if it names one), its history replayed, the
-   * cursor at `cursor` entries (all of them where absent).
+   * Opens a design file's content (untrusted; a parsed Design too): checked, its preset's
+   * values where it lacks them, its mesh, its history replayed, the cursor at `cursor`
+   * entries (all of them where absent). A refusal leaves the open design as it was.
    */
-  async openDesign(design: Design, cursor = design.history.length): Promise<Loaded> {
-    let mesh: BodyMesh | null = null;
-    const notes: string[] = [];
-    const name = typeof design.body.mesh === 'string' ? design.body.mesh : '';
-    if (name.startsWith('preset:')) {
-      const spec = await loadPresetSpec(this.assets, name.slice('preset:'.length));
-      const body = presetBody(this.core, spec, await loadPresetMesh(this.assets, spec));
-      mesh = { vertices: body.mesh.vertices, triangles: Uint32Array.from(body.mesh.triangles) };
-    } else {
-      // An imported mesh travels in body.meshData; without it, a box of the body's inertia.
-      const local = localBodyMesh(design);
-      if (local) {
-        mesh = { vertices: local.mesh.vertices, triangles: Uint32Array.from(local.mesh.triangles) };
-        if (local.placeholder) {
-          notes.push(
-            `The mesh ${name} is not in this design (an imported mesh stays on the computer ` +
-              'it was imported on): a box of the same mass and inertia stands in for it.',
-          );
-        }
-      }
+  async openDesign(design: unknown, cursor?: number): Promise<Loaded> {
+    return this.show(await DesignDocument.read(this.core, this.assets, design, cursor));
+  }
+
+  /**
+   * Opens the design a share link holds (the link text, a fragment or a URL); `localMesh`, an
+   * imported mesh this browser keeps, is put in where the link names it (links hold none).
+   */
+  async openLink(link: string, localMesh?: LocalMesh): Promise<Loaded> {
+    const decoded = decodeLink(link);
+    if (!decoded.ok) throw new InputError(decoded.message);
+    const content = decoded.content;
+    const body = content.design.body;
+    if (localMesh && body.mesh === localMesh.name && body.meshData === undefined) {
+      body.meshData = localMesh.data;
     }
-    const loaded = this.open(parseDesign(design), mesh);
-    if (notes.length) loaded.notes = notes;
-    if (cursor === this.cursor) return loaded;
-    return { ...loaded, snapshot: this.jumpTo(cursor) };
+    return this.show(await DesignDocument.fromLink(this.core, this.assets, content));
   }
 
   /** Reads and checks a mesh file; nothing in the session changes. */
@@ -117,80 +97,32 @@ export class DesignSession {
   importMesh(fileName: string, bytes: Uint8Array, options: ImportOptions = {}): Loaded {
     const read = readMeshFile(fileName, checkedBytes(fileName, bytes));
     const made = importDesign(this.core, read, options);
-    const loaded = this.open(made.design, {
-      vertices: made.mesh.vertices,
-      triangles: Uint32Array.from(made.mesh.triangles),
+    return this.show({
+      document: DesignDocument.fromDesign(this.core, made.design, made.mesh),
+      notes: made.notes,
     });
-    loaded.notes = made.notes;
-    return loaded;
-  }
-
-  /** Opens a design (its history replayed); `mesh` is what the views draw. */
-  open(design: Design, mesh: BodyMesh | null): Loaded {
-    const start = designFields(this.core, {
-      ...design,
-      force: { coefficients: design.origin.force },
-      torque: { coefficients: design.origin.torque },
-    });
-    const states: DesignFields[] = [start];
-    for (const entry of design.history) {
-      const before = states[states.length - 1];
-      states.push({ ...before, [entry.field]: applyEntry(this.core, design, before, entry) });
-    }
-    this.design = { ...design, history: [] };
-    this.entries = design.history.map((e) => structuredClone(e));
-    this.cursor = this.entries.length;
-    this.states = states;
-    this.falls = [];
-    this.contact = mesh ? mesh.vertices.slice() : undefined;
-    const snapshot = this.snapshot(false);
-    return {
-      snapshot,
-      directions: this.core.samples(design.samples),
-      mesh: mesh ? { vertices: mesh.vertices.slice(), triangles: mesh.triangles.slice() } : null,
-      originScale: {
-        force: largestArrow(start.originArrows.force),
-        torque: largestArrow(start.originArrows.torque),
-      },
-    };
   }
 
   /**
-   * One edit from the cursor's state (and, with the mirror option, its mirrored copy: the two
-   * entries share a fresh `group` and are one undo step). A preview is not kept: the next
-   * preview or the commit starts from the same state again, so a stroke is one step however
-   * many moves it had.
+   * One change from the cursor's state: a field edit (with `mirror`, its mirrored copy: one
+   * undo step) or a params entry. A preview is not kept: the next preview or the commit starts
+   * from the same state again, so a stroke or a slider's drag is one step however many moves
+   * it had.
    */
   applyEdit(input: HistoryEntry, preview: boolean, mirror?: HistoryEntry): Snapshot {
-    const design = this.current();
-    const entries = [input, ...(mirror ? [mirror] : [])].map((e) => {
-      const entry = parseEdit(e, design.samples);
-      if (entry.indices.length === 0) throw new InputError('edit.indices: the selection is empty');
-      entry.lambda ??= design.lambda;
-      delete entry[GROUP_KEY];
-      return entry;
-    });
-    if (entries.length > 1) {
-      const group = freshGroup(this.entries.slice(0, this.cursor));
-      for (const entry of entries) entry[GROUP_KEY] = group;
+    const document = this.current();
+    const entries = mirror ? [input, mirror] : [input];
+    if (preview) {
+      const { fields, params } = document.preview(entries);
+      return this.snapshot(true, { fields, params });
     }
-    let fields = this.stateAt(this.cursor);
-    const steps: DesignFields[] = [];
-    for (const entry of entries) {
-      fields = { ...fields, [entry.field]: applyEntry(this.core, design, fields, entry) };
-      steps.push(fields);
-    }
-    if (preview) return this.snapshot(true, fields);
-    this.entries.splice(this.cursor);
-    this.states.splice(this.cursor + 1);
-    this.falls.splice(this.cursor + 1);
-    entries.forEach((entry, k) => {
-      this.entries.push(entry);
-      this.cursor += 1;
-      this.states[this.cursor] = steps[k];
-    });
-    this.thinCache();
+    document.commit(entries);
     return this.snapshot(false);
+  }
+
+  /** The parameters `set` (key paths of formats.md's params entry) as one history entry. */
+  setParams(set: Record<string, unknown>, preview = false): Snapshot {
+    return this.applyEdit({ op: 'params', set }, preview);
   }
 
   /** The state at the cursor again (a stroke given up). */
@@ -200,153 +132,99 @@ export class DesignSession {
 
   /** One step back: an entry, or the whole group of a mirrored stroke. */
   undo(): Snapshot {
-    return this.jumpTo(stepBefore(this.entries, this.cursor));
+    this.current().undo();
+    return this.snapshot(false);
   }
 
   redo(): Snapshot {
-    return this.jumpTo(stepAfter(this.entries, this.cursor));
+    this.current().redo();
+    return this.snapshot(false);
   }
 
   /** Moves the cursor to `index` entries applied (0: the origin), keeping every entry. */
   jumpTo(index: number): Snapshot {
-    this.current();
-    if (!Number.isInteger(index) || index < 0 || index > this.entries.length) {
-      throw new InputError(`history index ${index} out of range 0..${this.entries.length}`);
-    }
-    this.cursor = index;
-    return this.snapshot(false);
-  }
-
-  setParams(params: Partial<DesignParams>): Snapshot {
-    const d = structuredClone(this.current());
-    const finite = (v: number, what: string, min = -Infinity) => {
-      if (!Number.isFinite(v) || v < min)
-        throw new InputError(`${what}: must be a number ≥ ${min}`);
-      return v;
-    };
-    const vec = (v: number[], what: string): Vec3 => {
-      if (v.length !== 3) throw new InputError(`${what}: needs three values`);
-      return v.map((x) => finite(x, what)) as Vec3;
-    };
-    if (params.dropHeight !== undefined) {
-      d.initial.position[1] = d.sim.ground + finite(params.dropHeight, 'drop height', 0);
-    }
-    if (params.duration !== undefined) {
-      const t = finite(params.duration, 'duration', 0);
-      if (t <= 0 || t > 120) throw new InputError('duration: must be in (0, 120] s');
-      d.sim.duration = t;
-    }
-    if (params.lambda !== undefined) d.lambda = finite(params.lambda, 'λ', 0);
-    if (params.mass !== undefined) {
-      const m = finite(params.mass, 'mass', 0);
-      if (m <= 0) throw new InputError('mass: must be positive');
-      // The inertia scales with the mass for the same shape.
-      const k = m / d.body.mass;
-      d.body.inertia = d.body.inertia.map((row) => row.map((x) => x * k));
-      d.body.mass = m;
-    }
-    if (params.airDensity !== undefined)
-      d.air.density = finite(params.airDensity, 'air density', 0);
-    if (params.wind) d.air.wind = vec(params.wind, 'wind');
-    if (params.initialVelocity) d.initial.velocity = vec(params.initialVelocity, 'velocity');
-    if (params.initialSpin) d.initial.angularVelocity = vec(params.initialSpin, 'spin');
-    if (params.initialTiltDegrees) {
-      d.initial.orientation = quaternionFromEulerDegrees(vec(params.initialTiltDegrees, 'tilt'));
-    }
-    this.design = d;
-    this.falls = [];
+    this.current().jumpTo(index);
     return this.snapshot(false);
   }
 
   /**
    * The design file at the cursor: its coefficients, and the history up to the cursor (or,
-   * `withRedo`, every entry, the undone ones after the cursor, with the coefficients of all).
+   * `withRedo`, every entry, the undone ones after the cursor, with the state after all).
    */
   getDesign(withRedo = false): { design: Design; cursor: number } {
-    const design = this.current();
-    const upTo = withRedo ? this.entries.length : this.cursor;
-    const fields = this.stateAt(upTo);
-    const file = structuredClone({
-      ...design,
-      force: { ...design.force, coefficients: rows(fields.force.coefficients) },
-      torque: { ...design.torque, coefficients: rows(fields.torque.coefficients) },
-      history: this.entries.slice(0, upTo),
-    });
-    return { design: file, cursor: this.cursor };
+    const document = this.current();
+    return { design: document.designAt(document.cursor, withRedo), cursor: document.cursor };
   }
 
   /** Builds the open design's fast-edit factors (the first edit would otherwise). */
   prepareEdits(): void {
-    const d = this.design ?? DEFAULTS;
-    this.core.fitter(d.samples, d.degree, d.lambda).prepare();
+    if (this.document) this.document.prepareEdits();
+    else this.core.fitter(DEFAULTS.samples, DEFAULTS.degree, DEFAULTS.lambda).prepare();
   }
 
-  private current(): Design {
-    if (!this.design) throw new InputError('no design is open yet');
-    return this.design;
+  private current(): DesignDocument {
+    if (!this.document) throw new InputError('no design is open yet');
+    return this.document;
   }
 
-  /** The fields after `index` entries, replayed from the nearest kept state if dropped. */
-  private stateAt(index: number): DesignFields {
-    let from = index;
-    while (!this.states[from]) from -= 1;
-    let fields = this.states[from] as DesignFields;
-    const design = this.current();
-    for (let i = from; i < index; i++) {
-      const entry = this.entries[i];
-      fields = { ...fields, [entry.field]: applyEntry(this.core, design, fields, entry) };
-      this.states[i + 1] = fields;
-    }
-    return fields;
-  }
-
-  private thinCache(): void {
-    const kept = this.states.reduce((n, s) => n + (s ? 1 : 0), 0);
-    if (kept <= MAX_CACHED_STATES) return;
-    for (let i = 1; i < this.states.length; i++) {
-      if (i % 10 !== 0 && Math.abs(i - this.cursor) > 2) {
-        this.states[i] = undefined;
-        this.falls[i] = undefined;
-      }
-    }
-  }
-
-  private simulate(fields: DesignFields): PackedTrajectory {
-    const design = this.current();
-    const result = this.core.simulate({
-      params: simulationParams(design),
-      degree: design.degree,
-      force: fields.force.coefficients,
-      torque: fields.torque.coefficients,
-      contactVertices: this.contact,
-    });
-    return { ...result, fps: design.sim.fps };
+  /** Makes an opened document the session's, and the views' data of it. */
+  private show(opened: OpenedDocument): Loaded {
+    const { document, notes } = opened;
+    this.document = document;
+    const origin = document.fieldsAt(0).originArrows;
+    const loaded: Loaded = {
+      snapshot: this.snapshot(false),
+      directions: this.core.samples(document.samples),
+      mesh: document.mesh ? bodyMeshOf(document.mesh) : null,
+      originScale: { force: largestArrow(origin.force), torque: largestArrow(origin.torque) },
+    };
+    if (notes.length) loaded.notes = notes;
+    return loaded;
   }
 
   /** The views' data, copied (the copies are transferred to the main thread). */
-  private snapshot(preview: boolean, previewFields?: DesignFields): Snapshot {
-    const design = this.current();
-    let fields: DesignFields;
-    let fall: PackedTrajectory;
-    if (previewFields) {
-      fields = previewFields;
-      fall = this.simulate(fields);
-    } else {
-      fields = this.stateAt(this.cursor);
-      fall = this.falls[this.cursor] ?? this.simulate(fields);
-      this.falls[this.cursor] = fall;
-    }
+  private snapshot(
+    preview: boolean,
+    previewed?: { fields: DesignFields; params: ParamState },
+  ): Snapshot {
+    const document = this.current();
+    const params = previewed?.params ?? document.paramsAt();
+    const fields = previewed?.fields ?? document.fieldsAt();
+    const fall = previewed ? document.simulate(fields, params) : document.fallAt();
     this.revision += 1;
     return {
       revision: this.revision,
       preview,
-      name: design.name,
+      name: document.name,
       arrows: { force: fields.force.arrows.slice(), torque: fields.torque.arrows.slice() },
-      trajectory: { ...fall, frames: fall.frames.slice() },
-      history: { entries: structuredClone(this.entries), cursor: this.cursor },
-      params: paramsOf(design),
+      trajectory: packed(fall, params['sim.fps'] as number),
+      history: { entries: document.history(), cursor: document.cursor },
+      params: parameterView(params, document.meshScale),
     };
   }
+}
+
+function packed(fall: SimulationResult, fps: number): PackedTrajectory {
+  const out: PackedTrajectory = {
+    frames: fall.frames.slice(),
+    frameCount: fall.frameCount,
+    fps,
+    end: fall.end,
+  };
+  const note = (fall as { note?: unknown }).note;
+  if (typeof note === 'string' && note !== '') out.note = note;
+  return out;
+}
+
+/** The parameters of a state in the design's sections, for the panel. */
+function parameterView(params: ParamState, meshScale: number): ParameterView {
+  const view = paramSections(params) as unknown as ParameterView;
+  view.body.meshScale = meshScale;
+  return view;
+}
+
+function bodyMeshOf(mesh: TriangleMesh): BodyMesh {
+  return { vertices: mesh.vertices.slice(), triangles: Uint32Array.from(mesh.triangles) };
 }
 
 /** The bytes of a mesh file as posted (a Uint8Array, or an ArrayBuffer), size-checked. */
@@ -362,20 +240,6 @@ function checkedBytes(fileName: string, bytes: unknown): Uint8Array {
     throw new MeshError(`${fileName}: the file is larger than ${MAX_IMPORT_BYTES / 2 ** 20} MB`);
   }
   return data;
-}
-
-function paramsOf(d: Design): DesignParams {
-  return {
-    dropHeight: d.initial.position[1] - d.sim.ground,
-    duration: d.sim.duration,
-    lambda: d.lambda,
-    mass: d.body.mass,
-    airDensity: d.air.density,
-    wind: [...d.air.wind],
-    initialVelocity: [...d.initial.velocity],
-    initialSpin: [...d.initial.angularVelocity],
-    initialTiltDegrees: eulerDegreesFromQuaternion(d.initial.orientation),
-  };
 }
 
 function largestArrow(arrows: Float64Array): number {

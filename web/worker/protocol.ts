@@ -1,94 +1,35 @@
 // The messages between the main thread and the core worker: each request carries an id and a
 // type, each reply the same id; both are discriminated unions checked by the compiler.
 import type { Design, FieldName, HistoryEntry } from '../design/types.js';
-import type { TrajectoryEnd } from '../design/trajectory.js';
+import type { Loaded, MeshSummary, Snapshot } from '../design/view-model.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
 
-/** M x 3 arrows (C = Y A at the sample directions) of both fields, body frame. */
-export interface FieldArrows {
-  force: Float64Array;
-  torque: Float64Array;
-}
+// The views' types live in design/view-model.ts; re-exported for the modules that still
+// import them from here.
+export type {
+  BodyMesh,
+  FieldArrows,
+  HistoryView,
+  Loaded,
+  MeshSummary,
+  PackedTrajectory,
+  ParameterView,
+  Snapshot,
+} from '../design/view-model.js';
 
-/** A fall as the core packs it: frameCount x 23 doubles in the CSV order of formats.md. */
-export interface PackedTrajectory {
-  frames: Float64Array;
-  frameCount: number;
-  fps: number;
-  end: TrajectoryEnd;
-}
-
-/** The body's mesh in the body frame (centred on the centre of mass), for drawing. */
-export interface BodyMesh {
-  vertices: Float64Array;
-  triangles: Uint32Array;
-}
-
-/** The parameters the parameters panel edits (a subset of the design, with units in names). */
-export interface DesignParams {
-  dropHeight: number;
-  duration: number;
-  lambda: number;
-  mass: number;
-  airDensity: number;
-  wind: [number, number, number];
-  initialVelocity: [number, number, number];
-  initialSpin: [number, number, number];
-  /** Initial orientation as Euler angles in degrees (XYZ order). */
-  initialTiltDegrees: [number, number, number];
-}
-
-/** The edit history: every entry that can be undone or redone, and how many are applied. */
-export interface HistoryView {
-  entries: HistoryEntry[];
-  cursor: number;
-}
-
-/** What the views need after every change: arrows, the fall, the history and the params. */
-export interface Snapshot {
-  /** Counts every answer that changed something, so a view can skip stale ones. */
-  revision: number;
-  /** True for an uncommitted preview of a stroke under way. */
-  preview: boolean;
+/** An imported mesh this browser keeps (the autosave's), for a link that names it. */
+export interface LocalMesh {
   name: string;
-  arrows: FieldArrows;
-  trajectory: PackedTrajectory;
-  history: HistoryView;
-  params: DesignParams;
+  data: unknown;
 }
 
-/** What loading a design adds to a snapshot: the sample directions and the body. */
-export interface Loaded {
-  snapshot: Snapshot;
-  /** M x 3 unit sample directions d_i (body frame). */
-  directions: Float64Array;
-  mesh: BodyMesh | null;
-  /** Largest arrow length of each field at the design's origin: the panels' fixed scale. */
-  originScale: { force: number; torque: number };
-  /** Notes for the user about the opened design (an imported mesh's checks, a stand-in mesh). */
-  notes?: string[];
-}
+/** A params entry's `set`: parameter key paths of the design and their new values. */
+export type ParamSet = Record<string, unknown>;
 
 /** A mesh file as dropped, with the import choices (engine/mesh-import.ts). */
 export interface MeshFileArgs {
   fileName: string;
   bytes: Uint8Array;
-}
-
-/** What a mesh file holds, checked, before it is imported (for the import dialog). */
-export interface MeshSummary {
-  fileName: string;
-  format: string;
-  vertices: number;
-  triangles: number;
-  closed: boolean;
-  openEdges: number;
-  nonManifoldEdges: number;
-  /** Bounding-box size in file units. */
-  extent: [number, number, number];
-  /** A scale that makes an absurd size plausible, or null. */
-  suggestedScale: number | null;
-  notes: string[];
 }
 
 /** Each call: its arguments and its result. */
@@ -103,11 +44,17 @@ export interface Calls {
   undo: { args: Record<string, never>; result: Snapshot };
   redo: { args: Record<string, never>; result: Snapshot };
   jumpTo: { args: { index: number }; result: Snapshot };
-  setParams: { args: { params: Partial<DesignParams> }; result: Snapshot };
+  /** One params history entry of `params` (with `preview`, not kept: a drag under way). */
+  setParams: { args: { params: ParamSet; preview?: boolean }; result: Snapshot };
   /** The design at the cursor; with `withRedo`, its history holds the undone entries too. */
   getDesign: { args: { withRedo?: boolean }; result: { design: Design; cursor: number } };
-  /** Opens a design (a restart restores the last one): history replayed, cursor set. */
-  openDesign: { args: { design: Design; cursor?: number }; result: Loaded };
+  /**
+   * Opens a design file's content, checked in the worker (a restart restores the last one):
+   * history replayed, cursor set.
+   */
+  openDesign: { args: { design: Design | unknown; cursor?: number }; result: Loaded };
+  /** Opens the design a share link holds, with its undo history. */
+  openLink: { args: { link: string; localMesh?: LocalMesh }; result: Loaded };
   /** Reads and checks a mesh file (nothing changes); a MeshError for a refused file. */
   inspectMesh: { args: MeshFileArgs; result: MeshSummary };
   /** Imports a mesh file as a new design (history empty); on failure nothing changes. */

@@ -1,7 +1,9 @@
 // Initial orientation as the parameters panel shows it: XYZ Euler angles in degrees, to and
 // from the design's unit quaternion [x, y, z, w] (body → world, three.js 'XYZ' order).
 
-export type Quat = [number, number, number, number];
+import type { Quat } from './types.js';
+
+export type { Quat };
 export type Degrees3 = [number, number, number];
 
 const RAD = Math.PI / 180;

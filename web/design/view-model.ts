@@ -1,0 +1,85 @@
+// What the editor's views are given of a design (by the worker, through the client): arrows,
+// the fall as the core packs it, the body's mesh, the history and the parameters. Plain data
+// that crosses threads; the main thread imports these types and the client only.
+import type { TrajectoryEnd } from './trajectory.js';
+import type { Body, Design, HistoryEntry } from './types.js';
+
+/** M x 3 arrows (C = Y A at the sample directions) of both fields, body frame. */
+export interface FieldArrows {
+  force: Float64Array;
+  torque: Float64Array;
+}
+
+/** A fall as the core packs it: frameCount x 23 doubles in the CSV order of formats.md. */
+export interface PackedTrajectory {
+  frames: Float64Array;
+  frameCount: number;
+  fps: number;
+  end: TrajectoryEnd;
+  /** Why a diverged run diverged (the core's words), where it did. */
+  note?: string;
+}
+
+/** The body's mesh in the body frame (centred on the centre of mass), for drawing. */
+export interface BodyMesh {
+  vertices: Float64Array;
+  triangles: Uint32Array;
+}
+
+/**
+ * The parameters of the design at the history's cursor (every key a `params` entry may set,
+ * in the design's own sections), for the parameters panel and the λ slider.
+ */
+export type ParameterView = Pick<
+  Design,
+  'lambda' | 'fit' | 'air' | 'gravity' | 'initial' | 'sim'
+> & {
+  body: Pick<Body, 'mass' | 'inertia' | 'addedMass' | 'meshScale'>;
+};
+
+/** The edit history: every entry that can be undone or redone, and how many are applied. */
+export interface HistoryView {
+  entries: HistoryEntry[];
+  cursor: number;
+}
+
+/** What the views need after every change: arrows, the fall, the history and the params. */
+export interface Snapshot {
+  /** Counts every answer that changed something, so a view can skip stale ones. */
+  revision: number;
+  /** True for an uncommitted preview of a stroke under way. */
+  preview: boolean;
+  name: string;
+  arrows: FieldArrows;
+  trajectory: PackedTrajectory;
+  history: HistoryView;
+  params: ParameterView;
+}
+
+/** What loading a design adds to a snapshot: the sample directions and the body. */
+export interface Loaded {
+  snapshot: Snapshot;
+  /** M x 3 unit sample directions d_i (body frame). */
+  directions: Float64Array;
+  mesh: BodyMesh | null;
+  /** Largest arrow length of each field at the design's origin: the panels' fixed scale. */
+  originScale: { force: number; torque: number };
+  /** Notes for the user about the opened design (an imported mesh's checks, a stand-in mesh). */
+  notes?: string[];
+}
+
+/** What a mesh file holds, checked, before it is imported (for the import dialog). */
+export interface MeshSummary {
+  fileName: string;
+  format: string;
+  vertices: number;
+  triangles: number;
+  closed: boolean;
+  openEdges: number;
+  nonManifoldEdges: number;
+  /** Bounding-box size in file units. */
+  extent: [number, number, number];
+  /** A scale that makes an absurd size plausible, or null. */
+  suggestedScale: number | null;
+  notes: string[];
+}
