@@ -12,9 +12,10 @@ import { Playback } from '../preview/playback.js';
 import { playbackControls } from '../preview/playback-controls.js';
 import { PreviewPanel } from '../preview/preview-panel.js';
 import type { CoreClient } from '../worker/client.js';
-import type { DesignParams, Loaded, Snapshot } from '../worker/protocol.js';
+import type { Loaded, Snapshot } from '../design/view-model.js';
 import { HistoryList } from './history-list.js';
 import { describeError, Messages } from './messages.js';
+import type { ParamSet } from './parameters-panel.js';
 import { ParametersPanel } from './parameters-panel.js';
 import { HELP, installShortcuts } from './shortcuts.js';
 import { splitter } from './splitter.js';
@@ -98,7 +99,9 @@ export class App {
     this.stats = new StatsReadout(byId('playback'));
     this.playback.onChange(() => this.showPlayhead());
     this.history = new HistoryList(byId('history'), (index) => this.run(this.client.jumpTo(index)));
-    this.params = new ParametersPanel(byId('params'), (change) => this.setParams(change));
+    this.params = new ParametersPanel(byId('params'), (set, preview) =>
+      this.setParams(set, preview),
+    );
     this.buildToolbar();
     splitter(byId('splitter'), byId('workspace'));
     installShortcuts({
@@ -213,7 +216,9 @@ export class App {
   }
 
   undo(): void {
-    if (this.snapshot && this.snapshot.history.cursor > 0) this.run(this.client.undo());
+    // A value still being typed is committed first, so that undo gives back the one before.
+    if (this.params.commitPending()) this.run(this.client.undo());
+    else if (this.snapshot && this.snapshot.history.cursor > 0) this.run(this.client.undo());
   }
 
   redo(): void {
@@ -288,8 +293,17 @@ export class App {
     );
   }
 
-  private setParams(change: Partial<DesignParams>): void {
-    this.run(this.client.setParams(change));
+  /** A change of parameters: one history entry; a preview (a drag under way) is not kept. */
+  private setParams(set: ParamSet, preview = false): void {
+    if (preview) {
+      // A value on its way (typed, a spinner held) may not be valid yet: its commit says why.
+      this.client.setParams(set, true).then(
+        (snapshot) => this.apply(snapshot),
+        () => undefined,
+      );
+      return;
+    }
+    this.run(this.client.setParams(set));
   }
 
   /** Applies a worker answer, or shows its error (the design stays as it was). */
@@ -322,7 +336,8 @@ export class App {
     this.showPlayhead();
     if (!snapshot.preview) {
       this.scheduleBackup();
-      this.history.show(snapshot.history, this.presetTitle);
+      this.history.show(snapshot.history, this.presetTitle, snapshot.params.sim.ground);
+      if (trajectory.end === 'diverged') this.messages.error(divergedMessage(trajectory));
       this.params.show(snapshot.params);
       byId<HTMLButtonElement>('undo').disabled = snapshot.history.cursor === 0;
       byId<HTMLButtonElement>('redo').disabled =
@@ -423,4 +438,11 @@ export class App {
     }
     requestAnimationFrame((t) => this.animate(t));
   }
+}
+
+/** Why the fall stopped early, as the editor says it (the core's reason where it gave one). */
+function divergedMessage(trajectory: Snapshot['trajectory']): string {
+  const t = trajectory.frameCount > 0 ? (trajectory.frameCount - 1) / trajectory.fps : 0;
+  const why = trajectory.note ?? 'the motion stopped being finite';
+  return `The fall diverged after ${t.toFixed(2)} s: ${why}. Undo the last change or adjust the parameters.`;
 }
