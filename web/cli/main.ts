@@ -12,6 +12,7 @@ import { linkCommand } from './link-command.js';
 import { ensembleCommand } from './ensemble-command.js';
 import { statsCommand } from './stats-command.js';
 import { landCommand } from './land-command.js';
+import { followCommand } from './follow-command.js';
 import { sceneCommand } from './scene-command.js';
 
 const USAGE = `usage: hedgehog <command> [options]
@@ -30,6 +31,8 @@ const USAGE = `usage: hedgehog <command> [options]
                                         many bodies falling together (a scene file)
   land design.json --at X,Z [--time T] [--free tilt,spin,throw,wind-seed] [--tol 0.02]
        [-o out.json]                    a start that lands there (one params entry)
+  follow design.json --path target.csv [-o out.json]
+                                        fit the fall to a target path (history entries)
   link design.json [--base URL]         the design's share link
   link --decode LINK [-o design.json]   the design a share link holds
   bench [--json]                        benchmark figures (targets.md)
@@ -46,6 +49,7 @@ const COMMANDS = {
   stats: statsCommand,
   ensemble: ensembleCommand,
   land: landCommand,
+  follow: followCommand,
   scene: sceneCommand,
 } as const;
 
