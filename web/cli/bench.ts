@@ -14,6 +14,7 @@ import { ensembleStarts } from '../engine/ensemble.js';
 import { simulateRaw, simulationParams } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
+import { sceneBenchFigures } from './scene-bench.js';
 
 function median(values: number[]): number {
   const s = [...values].sort((a, b) => a - b);
@@ -117,6 +118,8 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     for (const params of starts) simulateRaw(core, design, { contactVertices: vertices, params });
   });
 
+  const sceneFigures = await sceneBenchFigures(core);
+
   const wasmPath = join(packageRoot(), 'build', 'wasm', 'hedgehog-core.wasm');
   const wasm = readFileSync(wasmPath);
   let flags: string;
@@ -136,6 +139,7 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     simulate_exact_ms: round(simulateExactMs),
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
+    ...sceneFigures,
     wasm_kb_gz: round(gzipSync(wasm, { level: 9 }).length / 1024),
     runs: 'medians of >= 20 runs after warm-up, in one Node process',
     machine: { cores: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version },
