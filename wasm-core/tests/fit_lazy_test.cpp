@@ -1,7 +1,7 @@
 // The lazily formed parts of the fit (fit/fitter.h): a factorisation is created with the
 // Cholesky factor only, the fit from zero uses that factor, and G and P are formed by the
 // first fast edit or hh_fitter_prepare. Fits from zero agree before and after, edits agree
-// with G and P formed independently, and the cache counts the memory added later.
+// with G and P formed independently (both priors), and the cache counts the memory added later.
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
@@ -36,9 +36,9 @@ double rel_diff(const Vec& a, const Vec& b) {
   return m / max_abs(b);
 }
 
-bool prepared(int samples, int degree, double lambda) {
+bool prepared(int samples, int degree, double lambda, int prior = HH_PRIOR_PAPER) {
   std::shared_ptr<FitFactors> f;
-  REQUIRE(fit_factors(samples, degree, lambda, kPriorPaper, &f) == HH_OK);
+  REQUIRE(fit_factors(samples, degree, lambda, prior, &f) == HH_OK);
   return f->edits_prepared();
 }
 
@@ -49,38 +49,44 @@ Vec random_arrows(int samples, std::mt19937_64& rng) {
   return v;
 }
 
-// Y, G = (Y Y^T + lambda I)^-1 and P = Y^T G formed here, independently of the core.
+// Y, G = (Y W^-1 Y^T + lambda I)^-1 and P = W^-1 Y^T G formed here, independently of the
+// core, with the smooth prior's w(l) = ((20 + l(l+1)) / 92)^3 as docs/model.md states it.
 struct Reference {
   RowMat Y, G, P;
-  Reference(int M, int N, double lambda) {
+  Reference(int M, int N, double lambda, int prior = HH_PRIOR_PAPER) {
     const int K = sh_count(N);
     Vec dirs(3 * std::size_t(M)), y(std::size_t(M) * K);
     hh_samples(M, dirs.data());
     REQUIRE(hh_sh_eval(N, dirs.data(), M, y.data()) == HH_OK);
     Y = Eigen::Map<const RowMat>(y.data(), M, K);
-    const Eigen::MatrixXd H = Y * Y.transpose() + lambda * Eigen::MatrixXd::Identity(M, M);
+    Eigen::VectorXd inv_w(K);
+    for (int l = 0; l <= N; ++l)
+      for (int m = -l; m <= l; ++m)
+        inv_w[sh_index(l, m)] =
+            prior == HH_PRIOR_SMOOTH ? 1.0 / std::pow((20.0 + l * (l + 1)) / 92.0, 3) : 1.0;
+    const RowMat YW = Y * inv_w.asDiagonal();
+    const Eigen::MatrixXd H = YW * Y.transpose() + lambda * Eigen::MatrixXd::Identity(M, M);
     G = H.ldlt().solve(Eigen::MatrixXd::Identity(M, M));
-    P = Y.transpose() * G;
+    P = YW.transpose() * G;
   }
 };
 
-}  // namespace
-
-TEST_CASE("fit lazy: a fit from zero is the same before and after the edit factors exist, and "
-          "the first edit forms them and matches G and P formed independently") {
+// A fit from zero before and after G and P exist, the first edit forming them, both against
+// the independent reference.
+void check_lazy_forms(int prior) {
   const int M = 500, N = 30, K = sh_count(N);
   const double lambda = 0.37;  // numbers no other test uses: a fresh factorisation
   std::mt19937_64 rng(31);
-  const int h = hh_fitter_create(M, N, lambda, HH_PRIOR_PAPER);
+  const int h = hh_fitter_create(M, N, lambda, prior);
   REQUIRE(h > 0);
-  CHECK_FALSE(prepared(M, N, lambda));
+  CHECK_FALSE(prepared(M, N, lambda, prior));
 
   const Vec target = random_arrows(M, rng);
   Vec A0(3 * K), C0(3 * M);
   REQUIRE(hh_fit_arrows(h, target.data(), A0.data(), C0.data()) == HH_OK);
-  CHECK_FALSE(prepared(M, N, lambda));  // the fit from zero needs only the Cholesky factor
+  CHECK_FALSE(prepared(M, N, lambda, prior));  // the fit from zero needs only the Cholesky factor
 
-  const Reference ref(M, N, lambda);
+  const Reference ref(M, N, lambda, prior);
   {
     Eigen::Map<const RowMat> T(target.data(), M, 3);
     const RowMat A = ref.P * T, C = T - lambda * ref.G * T;
@@ -97,7 +103,7 @@ TEST_CASE("fit lazy: a fit from zero is the same before and after the edit facto
   Vec A1(3 * K), C1(3 * M);
   REQUIRE(hh_edit(h, A0.data(), C0.data(), nullptr, HH_OP_SCALE, &factor, S.data(), nullptr, 40,
                   A1.data(), C1.data()) == HH_OK);
-  CHECK(prepared(M, N, lambda));
+  CHECK(prepared(M, N, lambda, prior));
   {
     RowMat A = Eigen::Map<const RowMat>(A0.data(), K, 3);
     RowMat C = Eigen::Map<const RowMat>(C0.data(), M, 3);
@@ -134,6 +140,16 @@ TEST_CASE("fit lazy: a fit from zero is the same before and after the edit facto
   CHECK(rel_diff(Af, Ae) < 1e-12);
   CHECK(rel_diff(Cf, Ce) < 1e-12);
   hh_fitter_destroy(h);
+}
+
+}  // namespace
+
+TEST_CASE("fit lazy: a fit from zero is the same before and after the edit factors exist, and "
+          "the first edit forms them and matches G and P formed independently, both priors") {
+  for (int prior : {HH_PRIOR_PAPER, HH_PRIOR_SMOOTH}) {
+    CAPTURE(prior);
+    check_lazy_forms(prior);
+  }
 }
 
 TEST_CASE("fit lazy: hh_fitter_prepare forms G and P once, counted in the cache's memory, and "
