@@ -69,11 +69,11 @@ export async function loadPreset(
   name: string,
 ): Promise<LoadedPreset> {
   const { spec, mesh, hash } = await loadPresetSources(source, name);
-  let fitted: Design | null = null;
+  let fitted: Design | null;
   try {
     fitted = readFittedPreset(await source.readText(fittedPresetPath(name)), hash);
   } catch {
-    fitted = null; // not built (a fresh clone before the build): computed below
+    fitted = null; // not built (a fresh clone before the build), or not a design: computed below
   }
   const design = fitted ?? presetDesign(core, spec, mesh);
   return { spec, mesh, design, precomputed: fitted !== null };
