@@ -101,10 +101,11 @@ describe('mesh parsers', () => {
   });
 
   it('refuses more triangles than the limit from the STL header, before reading them', () => {
+    // Every triangle's bytes are 0xFF (NaN coordinates): a parser that read them before
+    // checking the count would refuse the mesh for its NaNs, not for its size.
     const huge = hugeBinaryStl(1_000_000);
-    const start = performance.now();
+    huge.fill(0xff, 84);
     expect(() => parseStl(huge, MAX_IMPORT_TRIANGLES)).toThrow(/simplify the mesh/);
-    expect(performance.now() - start).toBeLessThan(50);
   });
 });
 
