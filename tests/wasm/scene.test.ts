@@ -95,7 +95,7 @@ describe('a scene run', () => {
     for (const o of base.objects) {
       expect(o.trajectory.frames[0].t).toBe(0);
       expect(o.trajectory.frames[0].position).toEqual(o.draw.initial.position);
-      expect(o.design.sim.start).toBe(o.draw.release);
+      expect(o.keys.sim.start).toBe(o.draw.release);
     }
   });
 
@@ -195,7 +195,7 @@ describe('the scene .glb', () => {
     expect(nodes).toHaveLength(9);
     const geometries = new Map<number, Set<string>>();
     base.objects.forEach((o, i) => {
-      expect(nodes[i].name).toBe(o.design.name.replace(/\s/g, '_').replace(/[[\].:/]/g, ''));
+      expect(nodes[i].name).toBe(o.keys.name.replace(/\s/g, '_').replace(/[[\].:/]/g, ''));
       const set = geometries.get(o.draw.design) ?? new Set();
       set.add(nodes[i].geometry.uuid);
       geometries.set(o.draw.design, set);
@@ -223,7 +223,7 @@ describe('the scene .glb', () => {
       const p0 = o.trajectory.frames[0].position;
       node.position.toArray().forEach((x, c) => expect(x).toBeCloseTo(p0[c], 5));
       mixer.setTime(o.draw.release + 0.2);
-      node.scale.toArray().forEach((x) => expect(x).toBeCloseTo(o.design.body.meshScale, 6));
+      node.scale.toArray().forEach((x) => expect(x).toBeCloseTo(o.keys.body.meshScale, 6));
     }
     mixer.setTime(30);
     for (const o of base.objects) {

@@ -18,7 +18,7 @@
 import type { Design, InitialState, Quat, Vec3 } from '../design/types.js';
 import { EMITTER_DRAWS, emitterPoint } from './emitter.js';
 import { sceneRandom } from './random.js';
-import { scaledDesign } from './scaling.js';
+import { scaledBody, scaledDesign } from './scaling.js';
 import type { BodyKind, Scene } from './scene.js';
 
 /** Uniform numbers each object draws. */
@@ -103,21 +103,24 @@ export function drawObjects(scene: Scene): ObjectDraw[] {
   return objects;
 }
 
+/** The keys of an object's design that are its own (the result JSON lists them). */
+export type ObjectKeys = Pick<Design, 'name' | 'body' | 'air' | 'initial' | 'sim'>;
+
 /**
- * The design object `draw` falls as: its design scaled to its size (scaling.ts), started from
- * its drawn state at scene time `release` (sim.start, the gusts' clock) for the rest of the
- * scene, in the scene's air (density, wind, gusts) with its own scaled rotational drag and
- * lift, on the scene's ground, at the scene's fps. Gravity and the step dt are its design's.
+ * Object `draw`'s own keys: its design's body scaled to its size (scaling.ts), its drawn start
+ * at scene time `release` (sim.start, the gusts' clock) for the rest of the scene, the scene's
+ * air (density, wind, gusts) with its own scaled rotational drag and lift, the scene's ground
+ * and fps. Gravity and the step dt stay its design's.
  */
-export function objectDesign(scene: Scene, draw: ObjectDraw, kind: BodyKind): Design {
+export function objectKeys(scene: Scene, draw: ObjectDraw, kind: BodyKind): ObjectKeys {
   const base = scene.designs[draw.design].design;
-  const scaled = scaledDesign(base, draw.size, kind);
+  const { body, air } = scaledBody(base, draw.size, kind);
   const { gust } = scene.air;
   return {
-    ...scaled,
     name: `${base.name} #${draw.index}`,
+    body,
     air: {
-      ...scaled.air,
+      ...air,
       density: scene.air.density,
       wind: [...scene.air.wind],
       gust: { seed: gust.seed, intensity: [...gust.intensity], band: [...gust.band] },
@@ -131,4 +134,13 @@ export function objectDesign(scene: Scene, draw: ObjectDraw, kind: BodyKind): De
       start: draw.release,
     },
   };
+}
+
+/**
+ * The design object `draw` falls as (formats.md: an ordinary design): its design scaled to its
+ * size (scaledDesign: the fields too) with the object's own keys (objectKeys).
+ */
+export function objectDesign(scene: Scene, draw: ObjectDraw, kind: BodyKind): Design {
+  const base = scene.designs[draw.design].design;
+  return { ...scaledDesign(base, draw.size, kind), ...objectKeys(scene, draw, kind) };
 }

@@ -8,8 +8,8 @@ import { sceneToGlb } from '../share/scene-gltf.js';
 import type { SceneObject, SceneRun } from './run.js';
 
 /** One object's entry of the result JSON. */
-function objectEntry({ draw, design, trajectory }: SceneObject) {
-  const { body, air, sim } = design;
+function objectEntry({ draw, keys, trajectory }: SceneObject) {
+  const { body, air, sim } = keys;
   return {
     design: draw.design,
     size: draw.size,
@@ -29,7 +29,7 @@ function objectEntry({ draw, design, trajectory }: SceneObject) {
       rotationalDrag: air.rotationalDrag,
       rotationalLift: air.rotationalLift,
     },
-    initial: design.initial,
+    initial: keys.initial,
     sim: { start: sim.start, duration: sim.duration, dt: sim.dt, fps: sim.fps, ground: sim.ground },
     end: trajectory.end,
     frames: trajectory.frames,
@@ -79,10 +79,10 @@ export function sceneResultGlb(run: SceneRun): Uint8Array {
   return sceneToGlb(
     scene.name,
     scene.designs.map((d, j) => ({ name: d.design.name, mesh: meshes[j] })),
-    run.objects.map(({ draw, design, trajectory }) => ({
-      name: design.name,
+    run.objects.map(({ draw, keys, trajectory }) => ({
+      name: keys.name,
       design: draw.design,
-      scale: design.body.meshScale,
+      scale: keys.body.meshScale,
       release: draw.release,
       trajectory,
     })),

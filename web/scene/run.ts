@@ -10,8 +10,9 @@ import { localBodyMesh } from '../engine/mesh-import.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { simulateRaw, toTrajectory } from '../engine/simulation.js';
 import { designBodyKind } from './body-kind.js';
-import type { ObjectDraw } from './objects.js';
-import { drawObjects, objectDesign } from './objects.js';
+import type { ObjectDraw, ObjectKeys } from './objects.js';
+import { drawObjects, objectDesign, objectKeys } from './objects.js';
+import { scaledFields } from './scaling.js';
 import type { BodyKind, Scene } from './scene.js';
 import { checkSceneObjects } from './validate.js';
 
@@ -55,6 +56,12 @@ export function preparedObjectDesign(prepared: PreparedScene, index: number): De
   return objectDesign(prepared.scene, draw, prepared.kinds[draw.design]);
 }
 
+/** Object i's own keys (objects.ts), without building its scaled fields. */
+export function preparedObjectKeys(prepared: PreparedScene, index: number): ObjectKeys {
+  const draw = prepared.draws[index];
+  return objectKeys(prepared.scene, draw, prepared.kinds[draw.design]);
+}
+
 /**
  * Object i's fall: its design simulated with the contact vertices `hedgehog simulate` uses
  * for that design (its design's mesh scaled by its body.meshScale, engine/body-mesh.ts).
@@ -64,8 +71,16 @@ export function simulateObject(
   prepared: PreparedScene,
   index: number,
 ): SimulationResult {
-  const design = preparedObjectDesign(prepared, index);
-  const j = prepared.draws[index].design;
+  // The object's design as preparedObjectDesign makes it, but for the scaled fields' origin
+  // and the history, which the simulation does not read.
+  const draw = prepared.draws[index];
+  const j = draw.design;
+  const base = prepared.scene.designs[j].design;
+  const design = {
+    ...base,
+    ...preparedObjectKeys(prepared, index),
+    ...scaledFields(base, draw.size),
+  };
   const mesh = prepared.standIn[j] ? localBodyMesh(design)!.mesh : prepared.meshes[j];
   return simulateRaw(core, design, {
     contactVertices: mesh ? scaledMesh(mesh, design.body.meshScale).vertices : undefined,
@@ -74,7 +89,8 @@ export function simulateObject(
 
 export interface SceneObject {
   draw: ObjectDraw;
-  design: Design;
+  /** Its own keys: with its design's fields scaled they make its design (objectDesign). */
+  keys: ObjectKeys;
   trajectory: Trajectory;
 }
 
@@ -115,8 +131,9 @@ export async function runScene(
   const indices = prepared.draws.map((d) => d.index);
   const results = await runner(indices, () => options.onProgress?.(++done, total));
   const objects = prepared.draws.map((draw, i) => {
-    const design = preparedObjectDesign(prepared, i);
-    return { draw, design, trajectory: toTrajectory(design, results[i]) };
+    const keys = preparedObjectKeys(prepared, i);
+    const design = { ...prepared.scene.designs[draw.design].design, ...keys };
+    return { draw, keys, trajectory: toTrajectory(design, results[i]) };
   });
   return { prepared, objects };
 }

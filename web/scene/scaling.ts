@@ -42,20 +42,15 @@ export function sizeFactors(s: number, kind: BodyKind): SizeFactors {
 const scaleRows = (rows: number[][], k: number) => rows.map((row) => row.map((x) => x * k));
 const scaleVec = (v: Vec3, k: number) => v.map((x) => x * k) as Vec3;
 
-/**
- * The design scaled to size s: body (mass, inertia, added mass, meshScale), the rotational drag
- * and lift, and both coefficient fields (their origin too). The history is dropped: its
- * entries were made on the unscaled fields and would not replay to the scaled ones (a `set`
- * edit's vector is absolute), so the scaled design starts from its own fields. Every other key
- * is kept. At s = 1 every number is unchanged (the factors are exactly 1).
- */
-export function scaledDesign(design: Design, s: number, kind: BodyKind): Design {
+/** The body and air of the design scaled to size s (the fields are scaledFields'). */
+export function scaledBody(
+  design: Design,
+  s: number,
+  kind: BodyKind,
+): Pick<Design, 'body' | 'air'> {
   const k = sizeFactors(s, kind);
   const { body, air } = design;
-  const force = scaleRows(design.force.coefficients, k.force);
-  const torque = scaleRows(design.torque.coefficients, k.torque);
   return {
-    ...design,
     body: {
       ...body,
       mass: body.mass * k.mass,
@@ -72,9 +67,37 @@ export function scaledDesign(design: Design, s: number, kind: BodyKind): Design 
       rotationalDrag: scaleVec(air.rotationalDrag, k.rotationalDrag),
       rotationalLift: scaleVec(air.rotationalLift, k.rotationalLift),
     },
-    force: { ...design.force, coefficients: force },
-    torque: { ...design.torque, coefficients: torque },
-    origin: { ...design.origin, force: structuredClone(force), torque: structuredClone(torque) },
+  };
+}
+
+/**
+ * The design scaled to size s: body (mass, inertia, added mass, meshScale), the rotational drag
+ * and lift, and both coefficient fields (their origin too). The history is dropped: its
+ * entries were made on the unscaled fields and would not replay to the scaled ones (a `set`
+ * edit's vector is absolute), so the scaled design starts from its own fields. Every other key
+ * is kept. At s = 1 every number is unchanged (the factors are exactly 1).
+ */
+export function scaledDesign(design: Design, s: number, kind: BodyKind): Design {
+  const { force, torque } = scaledFields(design, s);
+  return {
+    ...design,
+    ...scaledBody(design, s, kind),
+    force,
+    torque,
+    origin: {
+      ...design.origin,
+      force: structuredClone(force.coefficients),
+      torque: structuredClone(torque.coefficients),
+    },
     history: [],
+  };
+}
+
+/** The design's coefficient fields at size s: c_F × s², c_T × s³ (the same for thin and solid). */
+export function scaledFields(design: Design, s: number): Pick<Design, 'force' | 'torque'> {
+  const k = sizeFactors(s, 'thin');
+  return {
+    force: { ...design.force, coefficients: scaleRows(design.force.coefficients, k.force) },
+    torque: { ...design.torque, coefficients: scaleRows(design.torque.coefficients, k.torque) },
   };
 }
