@@ -15,6 +15,7 @@ import { simulateRaw, simulationParams } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
 import { sceneBenchFigures } from './scene-bench.js';
+import { steerBenchFigures } from '../steer/steer-bench.js';
 
 function median(values: number[]): number {
   const s = [...values].sort((a, b) => a - b);
@@ -119,6 +120,7 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
   });
 
   const sceneFigures = await sceneBenchFigures(core);
+  const steerFigures = await steerBenchFigures(core, publicAssets);
 
   const wasmPath = join(packageRoot(), 'build', 'wasm', 'hedgehog-core.wasm');
   const wasm = readFileSync(wasmPath);
@@ -140,6 +142,7 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
     ...sceneFigures,
+    ...steerFigures,
     wasm_kb_gz: round(gzipSync(wasm, { level: 9 }).length / 1024),
     runs: 'medians of >= 20 runs after warm-up, in one Node process',
     machine: { cores: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version },
