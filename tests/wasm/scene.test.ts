@@ -20,7 +20,12 @@ import { buildPreset } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
 import { sceneResultGlb, sceneResultJson } from '../../web/scene/outputs.js';
 import type { SceneRun } from '../../web/scene/run.js';
-import { inThreadRunner, prepareScene, runScene } from '../../web/scene/run.js';
+import {
+  inThreadRunner,
+  prepareScene,
+  preparedObjectDesign,
+  runScene,
+} from '../../web/scene/run.js';
 import { scaledDesign } from '../../web/scene/scaling.js';
 import type { BodyKind } from '../../web/scene/scene.js';
 import { parseScene } from '../../web/scene/validate.js';
@@ -146,6 +151,27 @@ describe('a scene run', () => {
       if (Math.hypot(a[0] - b[0], a[2] - b[2]) > 0.01) moved++;
     });
     expect(moved).toBeGreaterThanOrEqual(7);
+  });
+
+  it("the gusts' clock is the scene's: an object released later meets them at its release time", async () => {
+    const o = base.objects.find((x) => x.draw.release > 0.5)!;
+    const own = preparedObjectDesign(base.prepared, o.draw.index);
+    expect(own.sim.start).toBe(o.draw.release);
+    const vertices = await contactVertices(core, publicAssets, own);
+    const atZero = simulateDesign(
+      core,
+      { ...own, sim: { ...own.sim, start: 0 } },
+      { contactVertices: vertices },
+    );
+    expect(
+      frameDifference(
+        simulateDesign(core, own, { contactVertices: vertices }).frames,
+        o.trajectory.frames,
+      ),
+    ).toBe(0);
+    const a = atZero.frames.at(-1)!.position;
+    const b = o.trajectory.frames.at(-1)!.position;
+    expect(Math.hypot(a[0] - b[0], a[2] - b[2])).toBeGreaterThan(0.01);
   });
 });
 
