@@ -274,12 +274,30 @@ function readFit(value: unknown): FitSettings {
 }
 
 /**
- * The parameters along the history, each state checked across keys (the run's step count):
- * a state after a params entry blames the keys it sets, the state before it its `from`.
+ * The parameters along the history: the last entry that sets a key must set the value the
+ * design has (so that replaying the history gives the design's parameters, as it gives its
+ * coefficients), and each state is checked across keys (the run's step count): a state after
+ * a params entry blames the keys it sets, the state before it its `from`.
  */
 function checkParamStates(design: Design): void {
   const end = paramsOf(design);
   checkRun(end, (key) => key, ['sim.dt', 'sim.duration', 'sim.fps']);
+  const last = new Set<string>();
+  for (let i = design.history.length - 1; i >= 0; i--) {
+    const entry = design.history[i];
+    if (!isParamsEntry(entry)) continue;
+    for (const [key, value] of Object.entries(entry.set)) {
+      if (last.has(key)) continue;
+      last.add(key);
+      if (JSON.stringify(value) !== JSON.stringify(end[key])) {
+        fail(
+          paramPath(`${indexPath('history', i)}.set`, key),
+          `${JSON.stringify(value)} is not the design's ${key} (${JSON.stringify(end[key])}): ` +
+            'the last change of a parameter must leave the value the design has',
+        );
+      }
+    }
+  }
   const states = paramStates(end, design.history);
   design.history.forEach((entry, i) => {
     if (!isParamsEntry(entry)) return;
