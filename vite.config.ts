@@ -1,12 +1,15 @@
 // Vite: the browser editor, rooted at web/ (index.html), public/ served at the site root
 // (presets, meshes), the core's build/wasm reachable in dev; production build in dist/web-app.
+// `--mode test` (the browser tests, the benchmark, `vite` in dev) compiles the test hooks in
+// (web/build-flags.d.ts); a production build leaves them out.
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
 
-export default defineConfig({
+export default defineConfig(({ mode }) => ({
   root: `${root}web`,
+  define: { __HEDGEHOG_TEST_HOOKS__: JSON.stringify(mode !== 'production') },
   publicDir: `${root}public`,
   base: '/',
   build: {
@@ -19,4 +22,4 @@ export default defineConfig({
   server: { fs: { allow: [root] }, host: '127.0.0.1' },
   preview: { host: '127.0.0.1' },
   optimizeDeps: { exclude: ['hedgehog-core'] },
-});
+}));

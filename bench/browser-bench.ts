@@ -160,8 +160,9 @@ async function browserFigures(): Promise<Record<string, unknown>> {
   }
 }
 
+/** `npm run bench -- --browser`: the browser figures only (the Node ones take a while). */
 export async function main(): Promise<void> {
-  const figures = await nodeFigures();
+  const figures = process.argv.includes('--browser') ? {} : await nodeFigures();
   const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
   const browser = existsSync(chromium)
     ? await browserFigures()

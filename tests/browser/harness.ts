@@ -34,10 +34,13 @@ export function chromiumPath(): string {
   return path;
 }
 
-/** Builds the app into dist/web-app and serves it; returns the server and its URL. */
+/**
+ * Builds the app into dist/web-app in the test mode (with its test hooks: window.__hedgehog,
+ * the worker's `hang`) and serves it; returns the server and its URL.
+ */
 export async function buildAndServe(): Promise<{ server: PreviewServer; url: string }> {
   const configFile = join(ROOT, 'vite.config.ts');
-  await build({ configFile, logLevel: 'warn' });
+  await build({ configFile, mode: 'test', logLevel: 'warn' });
   const server = await preview({
     configFile,
     preview: { host: '127.0.0.1', port: 0, strictPort: false },
@@ -51,12 +54,17 @@ export function launchChromium(): Promise<Browser> {
   return chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_FLAGS, headless: true });
 }
 
-/** A page at 1280 × 720 that records console errors and uncaught exceptions. */
+/**
+ * A page at 1280 × 720 that records console errors and uncaught exceptions; `beforeLoad` runs
+ * on the page before it navigates (init scripts).
+ */
 export async function openEditor(
   browser: Browser,
   url: string,
+  beforeLoad?: (page: Page) => Promise<void>,
 ): Promise<{ page: Page; errors: string[] }> {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await beforeLoad?.(page);
   const errors: string[] = [];
   page.on('console', (m: ConsoleMessage) => {
     if (m.type() === 'error') errors.push(m.text());

@@ -1,5 +1,6 @@
 // The 500 arrows of one hedgehog as a single instanced mesh (shaft + head): each instance
-// sits at its sample direction on the unit sphere, long and coloured by its magnitude.
+// sits at its sample direction on the unit sphere, long and coloured by its magnitude. Both
+// hedgehogs draw the same arrow geometry and material (one GPU copy, one program).
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { rampColour } from './colour-scale.js';
@@ -9,6 +10,16 @@ export const FULL_ARROW_LENGTH = 0.42;
 
 const SELECTED = new THREE.Color('#ff6a3d');
 const HOVERED = new THREE.Color('#ffffff');
+
+let shared: { geometry: THREE.BufferGeometry; material: THREE.Material } | null = null;
+
+function sharedArrow(): { geometry: THREE.BufferGeometry; material: THREE.Material } {
+  shared ??= {
+    geometry: arrowGeometry(),
+    material: new THREE.MeshLambertMaterial({ color: 0xffffff }),
+  };
+  return shared;
+}
 
 function arrowGeometry(): THREE.BufferGeometry {
   // A unit arrow along +y from the origin: shaft to 0.74, head to 1.
@@ -24,7 +35,8 @@ function arrowGeometry(): THREE.BufferGeometry {
 
 export class ArrowField {
   readonly mesh: THREE.InstancedMesh;
-  private readonly count: number;
+  private count = 0;
+  private directions: Float64Array = new Float64Array(0);
   private readonly matrix = new THREE.Matrix4();
   private readonly colour = new THREE.Color();
   private readonly up = new THREE.Vector3(0, 1, 0);
@@ -33,13 +45,22 @@ export class ArrowField {
   private readonly base = new THREE.Vector3();
   private readonly s = new THREE.Vector3();
 
-  constructor(private readonly directions: Float64Array) {
-    this.count = directions.length / 3;
-    const material = new THREE.MeshLambertMaterial({ color: 0xffffff });
-    this.mesh = new THREE.InstancedMesh(arrowGeometry(), material, this.count);
+  /** Room for `capacity` arrows (the instance buffers are allocated once, at that size). */
+  constructor(readonly capacity: number) {
+    const { geometry, material } = sharedArrow();
+    this.mesh = new THREE.InstancedMesh(geometry, material, capacity);
     this.mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
     this.mesh.frustumCulled = false;
-    for (let i = 0; i < this.count; i++) this.mesh.setColorAt(i, this.colour.set(0));
+    for (let i = 0; i < capacity; i++) this.mesh.setColorAt(i, this.colour.set(0));
+    this.mesh.instanceColor?.setUsage(THREE.DynamicDrawUsage);
+    this.mesh.count = 0;
+  }
+
+  /** New sample directions (at most `capacity`): the arrows are placed by the next update. */
+  setDirections(directions: Float64Array): void {
+    this.directions = directions;
+    this.count = Math.min(this.capacity, directions.length / 3);
+    this.mesh.count = this.count;
   }
 
   /**
@@ -77,8 +98,8 @@ export class ArrowField {
     if (this.mesh.instanceColor) this.mesh.instanceColor.needsUpdate = true;
   }
 
+  /** Frees the instance buffers (the shared arrow geometry and material stay). */
   dispose(): void {
-    this.mesh.geometry.dispose();
-    (this.mesh.material as THREE.Material).dispose();
+    this.mesh.dispose();
   }
 }

@@ -12,6 +12,8 @@ const NEGATIVE = new THREE.Color('#3d7cff');
 const ZERO = new THREE.Color('#23262d');
 const POSITIVE = new THREE.Color('#ff5a3d');
 
+let sphere: THREE.SphereGeometry | null = null;
+
 export class ComponentSphere {
   readonly mesh: THREE.Mesh;
   private readonly material: THREE.MeshBasicMaterial;
@@ -21,8 +23,15 @@ export class ComponentSphere {
   private arrows: Float64Array = new Float64Array(0);
 
   constructor() {
-    const geometry = new THREE.SphereGeometry(0.995, 64, 32);
-    const count = geometry.attributes.position.count;
+    // The sphere's positions, normals and triangles are one GPU copy for both hedgehogs; the
+    // colours are each panel's.
+    sphere ??= new THREE.SphereGeometry(0.995, 64, 32);
+    const geometry = new THREE.BufferGeometry();
+    geometry.setIndex(sphere.index);
+    geometry.setAttribute('position', sphere.attributes.position);
+    geometry.setAttribute('normal', sphere.attributes.normal);
+    geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 0.995);
+    const count = sphere.attributes.position.count;
     geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(count * 3), 3));
     this.material = new THREE.MeshBasicMaterial({ transparent: true, depthWrite: false });
     this.mesh = new THREE.Mesh(geometry, this.material);

@@ -1,11 +1,15 @@
 // One hedgehog panel (force or torque): the arrows around the translucent body, an orbit
 // camera, the brush circle, selection painting and tool strokes turned into edit entries.
+// Drawn by the stage's one renderer in the panel's rectangle.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import type { FieldName, HistoryEntry } from '../design/types.js';
-import { bodyGeometry, bodyRadius } from '../render/body-geometry.js';
-import { View } from '../render/view.js';
-import type { BodyMesh } from '../worker/protocol.js';
+import { FRAME_STRIDE } from '../design/trajectory.js';
+import type { FieldEdit, FieldName, HistoryEntry } from '../design/types.js';
+import { DEFAULTS } from '../design/defaults.js';
+import type { BodyShape } from '../render/body-geometry.js';
+import { PolylineBuffer } from '../render/line-buffers.js';
+import type { Stage } from '../render/stage.js';
+import type { View } from '../render/view.js';
 import { ArrowField } from './arrow-field.js';
 import type { ScreenPoint } from './brush.js';
 import {
@@ -44,6 +48,7 @@ export interface PanelOptions {
   title: string;
   unit: string;
   container: HTMLElement;
+  stage: Stage;
   sink: StrokeSink;
   settings: PanelSettings;
 }
@@ -66,8 +71,9 @@ export class HedgehogPanel {
   private readonly circle: HTMLDivElement;
   private readonly legendMax: HTMLSpanElement;
   private readonly hint: HTMLDivElement;
-  private arrowField: ArrowField | null = null;
-  private body: THREE.Mesh | null = null;
+  private arrowField: ArrowField;
+  private readonly body: THREE.Mesh;
+  private readonly noBody = new THREE.BufferGeometry();
   private directions: Float64Array = new Float64Array(0);
   private arrows: Float64Array = new Float64Array(0);
   private scale = 1;
@@ -76,10 +82,9 @@ export class HedgehogPanel {
   private strokeWeights: Float32Array | null = null;
   private cursor: ScreenPoint | null = null;
   private stroke: Stroke | null = null;
-  private readonly windPath: THREE.Line;
+  private readonly windPath: PolylineBuffer;
   private readonly sphere = new ComponentSphere();
   private readonly windMarker: THREE.Mesh;
-  private windPathPoints = new Float32Array(0);
   private lastMarkerMove = -Infinity;
 
   constructor(options: PanelOptions) {
@@ -89,7 +94,7 @@ export class HedgehogPanel {
     this.unit = options.unit;
     const container = options.container;
     container.classList.add('hedgehog-view');
-    this.view = new View(container, { background: '#1b1e24' });
+    this.view = options.stage.createView(container, { background: '#1b1e24' });
 
     const camera = this.view.camera;
     camera.position.set(2.3, 1.7, 3.0).setLength(5.6);
@@ -105,19 +110,36 @@ export class HedgehogPanel {
     (axes.material as THREE.Material).opacity = 0.6;
     this.view.scene.add(axes);
 
-    this.windPath = new THREE.Line(
-      new THREE.BufferGeometry(),
+    this.windPath = new PolylineBuffer(
       new THREE.LineBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.8 }),
     );
-    this.windPath.frustumCulled = false;
     this.windMarker = new THREE.Mesh(
       new THREE.SphereGeometry(0.045, 16, 8),
       new THREE.MeshBasicMaterial({ color: 0xff3df2 }),
     );
     this.windMarker.visible = false;
-    this.view.scene.add(this.windPath, this.windMarker);
+    this.view.scene.add(this.windPath.line, this.windMarker);
 
-    this.controls = new OrbitControls(camera, this.view.renderer.domElement);
+    // Everything a design shows is in the scene from the start (empty until one loads), so
+    // that the stage can compile the panel's shaders while the core worker starts.
+    this.arrowField = new ArrowField(DEFAULTS.samples);
+    this.view.scene.add(this.arrowField.mesh);
+    this.body = new THREE.Mesh(
+      this.noBody,
+      new THREE.MeshStandardMaterial({
+        color: 0xd9a25b,
+        roughness: 0.8,
+        transparent: true,
+        opacity: 0.45,
+        side: THREE.DoubleSide,
+        depthWrite: false,
+      }),
+    );
+    this.body.renderOrder = -1;
+    this.body.visible = false;
+    this.view.scene.add(this.body);
+
+    this.controls = new OrbitControls(camera, this.view.surface);
     this.controls.enablePan = false;
     this.controls.minDistance = 2;
     this.controls.maxDistance = 12;
@@ -184,36 +206,23 @@ export class HedgehogPanel {
     container.addEventListener('contextmenu', (e) => e.preventDefault());
   }
 
-  /** A new design: its sample directions, its body and the fixed arrow scale. */
-  load(directions: Float64Array, mesh: BodyMesh | null, scale: number): void {
+  /** A new design: its sample directions, its body (shared with the other views), the arrow scale. */
+  load(directions: Float64Array, body: BodyShape | null, scale: number): void {
     this.cancelStroke();
     this.selection.clear();
     this.directions = directions;
     this.hoverWeights = new Float32Array(directions.length / 3);
-    this.arrowField?.dispose();
-    if (this.arrowField) this.view.scene.remove(this.arrowField.mesh);
-    this.arrowField = new ArrowField(directions);
+    if (directions.length / 3 > this.arrowField.capacity) {
+      this.view.scene.remove(this.arrowField.mesh);
+      this.arrowField.dispose();
+      this.arrowField = new ArrowField(directions.length / 3);
+      this.view.scene.add(this.arrowField.mesh);
+    }
+    this.arrowField.setDirections(directions);
     this.sphere.setDirections(directions);
-    this.view.scene.add(this.arrowField.mesh);
-    if (this.body) {
-      this.view.scene.remove(this.body);
-      this.body.geometry.dispose();
-    }
-    this.body = null;
-    if (mesh) {
-      const material = new THREE.MeshStandardMaterial({
-        color: 0xd9a25b,
-        roughness: 0.8,
-        transparent: true,
-        opacity: 0.45,
-        side: THREE.DoubleSide,
-        depthWrite: false,
-      });
-      this.body = new THREE.Mesh(bodyGeometry(mesh), material);
-      this.body.scale.setScalar(BODY_RADIUS_IN_PANEL / bodyRadius(mesh));
-      this.body.renderOrder = -1;
-      this.view.scene.add(this.body);
-    }
+    this.body.geometry = body?.geometry ?? this.noBody;
+    this.body.visible = body !== null;
+    this.body.scale.setScalar(body ? BODY_RADIUS_IN_PANEL / body.radius : 1);
     this.scale = scale > 0 ? scale : 1;
     this.legendMax.textContent = formatMagnitude(this.scale, this.unit);
     this.arrows = new Float64Array(directions.length);
@@ -233,16 +242,11 @@ export class HedgehogPanel {
 
   /** The path of the wind direction d over the fall (frames as packed, d at 14..16). */
   setWindPath(frames: Float64Array, frameCount: number): void {
-    const points = new Float32Array(frameCount * 3);
-    for (let i = 0; i < frameCount; i++) {
-      const o = i * 23 + 14;
+    this.windPath.set(frameCount, (i, out, at) => {
+      const o = i * FRAME_STRIDE + 14;
       const n = Math.hypot(frames[o], frames[o + 1], frames[o + 2]) || 1;
-      for (let k = 0; k < 3; k++) points[3 * i + k] = (frames[o + k] / n) * 1.0;
-    }
-    this.windPath.geometry.dispose();
-    this.windPath.geometry = new THREE.BufferGeometry();
-    this.windPath.geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
-    this.windPathPoints = points;
+      for (let k = 0; k < 3; k++) out[at + k] = frames[o + k] / n;
+    });
     this.view.markDirty();
   }
 
@@ -250,12 +254,10 @@ export class HedgehogPanel {
   setPlayhead(index: number, now = performance.now()): void {
     if (now - this.lastMarkerMove < 100 && this.windMarker.visible) return;
     this.lastMarkerMove = now;
-    const n = this.windPathPoints.length / 3;
+    const n = this.windPath.count;
     this.windMarker.visible = n > 0;
     if (n === 0) return;
-    const i = Math.max(0, Math.min(n - 1, index));
-    const p = this.windPathPoints;
-    this.windMarker.position.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+    this.windPath.point(Math.max(0, Math.min(n - 1, index)), this.windMarker.position);
     this.view.markDirty();
   }
 
@@ -316,7 +318,7 @@ export class HedgehogPanel {
   }
 
   private onPointerDown(e: PointerEvent): void {
-    if (e.button !== 0 || !this.arrowField || this.stroke) return;
+    if (e.button !== 0 || this.directions.length === 0 || this.stroke) return;
     const point = this.local(e);
     const footprint = this.footprintAt(point);
     const onSphere = pickSphere(this.view.camera, this.ndc(point), 1.05) !== null;
@@ -401,11 +403,11 @@ export class HedgehogPanel {
   private entryFor(
     stroke: Extract<Stroke, { kind: 'edit' }>,
     point: ScreenPoint,
-  ): HistoryEntry | null {
+  ): FieldEdit | null {
     const params = stroke.tool.params(stroke.context, point);
     if (!params) return null;
     const { indices, weights } = stroke.context.targets;
-    const entry: HistoryEntry = {
+    const entry: FieldEdit = {
       field: this.field,
       ...params,
       indices,
@@ -444,7 +446,7 @@ export class HedgehogPanel {
 
   private refreshHover(): void {
     this.hoverWeights.fill(0);
-    if (this.cursor && this.arrowField && !this.stroke) {
+    if (this.cursor && this.directions.length > 0 && !this.stroke) {
       this.hover = this.footprintAt(this.cursor);
       this.hover.indices.forEach((i, k) => (this.hoverWeights[i] = this.hover.weights[k]));
       this.addMirrorImages(this.hoverWeights);
@@ -483,7 +485,7 @@ export class HedgehogPanel {
   }
 
   private redrawArrows(): void {
-    if (!this.arrowField || this.arrows.length !== this.directions.length) return;
+    if (this.directions.length === 0 || this.arrows.length !== this.directions.length) return;
     const stroke = this.strokeWeights;
     this.arrowField.update(
       this.arrows,
@@ -492,11 +494,6 @@ export class HedgehogPanel {
       stroke ? () => 0 : (i) => this.hoverWeights[i],
     );
     this.view.markDirty();
-  }
-
-  /** Draws if needed; true when it drew. */
-  frame(): boolean {
-    return this.view.renderIfDirty();
   }
 }
 

@@ -1,7 +1,7 @@
 // The editing tools: each turns a drag (from the press to the pointer now) into the
 // parameters of one edit of model.md, so that a whole stroke is one history entry.
 import * as THREE from 'three';
-import type { EditOp, FieldName, HistoryEntry, Vec3 } from '../design/types.js';
+import type { EditOp, FieldEdit, FieldName, Vec3 } from '../design/types.js';
 import type { ScreenPoint } from './brush.js';
 import type { WeightedIndices } from './selection.js';
 
@@ -21,7 +21,7 @@ export interface StrokeContext {
 }
 
 export type EditParams = Pick<
-  HistoryEntry,
+  FieldEdit,
   'op' | 'factor' | 'axis' | 'angle' | 'vector' | 'strength'
 >;
 

@@ -1,15 +1,19 @@
 // The preview: the body at the playhead of its fall over a ground plane with soft shadows,
-// the centre-of-mass trail, faint ghosts of earlier poses, and a camera that frames or follows.
+// the centre-of-mass trail, faint ghosts of earlier poses, the wind at the body, and a camera
+// that frames or follows. Drawn by the stage's one renderer in the panel's rectangle; the
+// trail, the path travelled and the ghosts are rewritten in place on every new fall.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { Line2 } from 'three/examples/jsm/lines/Line2.js';
-import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { bodyGeometry } from '../render/body-geometry.js';
-import { View } from '../render/view.js';
-import type { BodyMesh, PackedTrajectory } from '../worker/protocol.js';
+import { FRAME_STRIDE as STRIDE } from '../design/trajectory.js';
+import type { BodyShape } from '../render/body-geometry.js';
+import { PolylineBuffer, WidePolylineBuffer } from '../render/line-buffers.js';
+import type { Stage } from '../render/stage.js';
+import type { View } from '../render/view.js';
+import type { PackedTrajectory } from '../worker/protocol.js';
+import type { WindSource } from './wind-indicator.js';
+import { WindIndicator } from './wind-indicator.js';
 
-const STRIDE = 23;
 /** Seconds between two ghosts of the body along the fall. */
 const GHOST_INTERVAL = 0.2;
 const MAX_GHOSTS = 60;
@@ -28,26 +32,24 @@ export class PreviewPanel {
   showGhosts = true;
   private readonly controls: OrbitControls;
   private readonly sun: THREE.DirectionalLight;
-  private readonly trail: THREE.Line;
-  private readonly travelled: Line2;
-  private readonly ghosts = new THREE.Group();
-  private readonly ghostMaterial = new THREE.MeshStandardMaterial({
-    color: 0x8d6e52,
-    transparent: true,
-    opacity: 0.22,
-    depthWrite: false,
-    side: THREE.DoubleSide,
-  });
+  private readonly trail: PolylineBuffer;
+  private readonly travelled: WidePolylineBuffer;
+  /** Earlier poses: one instanced mesh of the body, its instances rewritten per fall. */
+  private readonly ghosts: THREE.InstancedMesh;
   private readonly bodyPivot = new THREE.Group();
+  private readonly body: THREE.Mesh;
   private readonly shadowBlob: THREE.Mesh;
-  private geometry: THREE.BufferGeometry | null = null;
+  private readonly wind: WindIndicator;
+  /** The stand-in drawn for a design without a mesh. */
+  private readonly point = new THREE.SphereGeometry(0.02, 16, 8);
+  private geometry: THREE.BufferGeometry = this.point;
   private trajectory: PackedTrajectory | null = null;
   private lastFramed = '';
   private readonly summaryBox: HTMLDivElement;
 
-  constructor(container: HTMLElement) {
+  constructor(container: HTMLElement, stage: Stage) {
     container.classList.add('preview-view');
-    this.view = new View(container, { background: '#c9d5e2', shadows: true, fov: 40 });
+    this.view = stage.createView(container, { background: '#c9d5e2', fov: 40 });
     this.summaryBox = document.createElement('div');
     this.summaryBox.className = 'fall-summary';
     container.append(this.summaryBox);
@@ -58,7 +60,7 @@ export class PreviewPanel {
     this.sun = new THREE.DirectionalLight(0xffffff, 2.4);
     this.sun.position.set(1.5, 6, 2.5);
     this.sun.castShadow = true;
-    const mapSize = this.view.software ? 1024 : 2048;
+    const mapSize = stage.software ? 1024 : 2048;
     this.sun.shadow.mapSize.set(mapSize, mapSize);
     this.sun.shadow.radius = 4;
     this.sun.shadow.bias = -0.0005;
@@ -94,55 +96,67 @@ export class PreviewPanel {
     this.shadowBlob.position.y = 0.002;
     scene.add(this.shadowBlob);
 
-    this.trail = new THREE.Line(
-      new THREE.BufferGeometry(),
+    this.trail = new PolylineBuffer(
       new THREE.LineBasicMaterial({ color: 0x5a6b85, transparent: true, opacity: 0.45 }),
     );
-    this.travelled = new Line2(
-      new LineGeometry(),
+    this.travelled = new WidePolylineBuffer(
       new LineMaterial({ color: 0xd1401f, linewidth: TRAVELLED_WIDTH }),
     );
-    this.trail.frustumCulled = this.travelled.frustumCulled = false;
-    scene.add(this.trail, this.travelled, this.ghosts, this.bodyPivot);
+    this.ghosts = new THREE.InstancedMesh(
+      this.geometry,
+      new THREE.MeshStandardMaterial({
+        color: 0x8d6e52,
+        transparent: true,
+        opacity: 0.22,
+        depthWrite: false,
+        side: THREE.DoubleSide,
+      }),
+      MAX_GHOSTS,
+    );
+    this.ghosts.count = 0;
+    this.ghosts.frustumCulled = false;
+    this.body = new THREE.Mesh(
+      this.geometry,
+      new THREE.MeshStandardMaterial({ color: 0xc8731f, roughness: 0.7, side: THREE.DoubleSide }),
+    );
+    this.body.castShadow = true;
+    this.bodyPivot.add(this.body);
+    this.wind = new WindIndicator();
+    scene.add(this.trail.line, this.travelled.line, this.ghosts, this.bodyPivot, this.wind.object);
 
     this.view.camera.position.set(2.2, 1.6, 3.2);
-    this.controls = new OrbitControls(this.view.camera, this.view.renderer.domElement);
+    this.controls = new OrbitControls(this.view.camera, this.view.surface);
     this.controls.target.set(0, 1, 0);
     this.controls.maxPolarAngle = Math.PI / 2 - 0.02;
     this.controls.addEventListener('change', () => this.view.markDirty());
     this.controls.update();
   }
 
-  setBody(mesh: BodyMesh | null): void {
-    this.bodyPivot.clear();
-    this.geometry?.dispose();
-    this.geometry = mesh ? bodyGeometry(mesh) : new THREE.SphereGeometry(0.02, 16, 8);
-    const body = new THREE.Mesh(
-      this.geometry,
-      new THREE.MeshStandardMaterial({ color: 0xc8731f, roughness: 0.7, side: THREE.DoubleSide }),
-    );
-    body.castShadow = true;
-    this.bodyPivot.add(body);
+  /** The design's body (its geometry shared with the hedgehogs), or a dot without a mesh. */
+  setBody(body: BodyShape | null): void {
+    this.geometry = body?.geometry ?? this.point;
+    this.body.geometry = this.ghosts.geometry = this.geometry;
     const r = this.geometry.boundingSphere?.radius ?? 0.05;
     this.shadowBlob.scale.setScalar(Math.max(0.02, r * 0.8));
+    this.wind.setBodyRadius(r);
     this.lastFramed = '';
+  }
+
+  /** Where the wind indicator reads the wind at the body (steady now; gusts next). */
+  setWind(source: WindSource): void {
+    this.wind.setSource(source);
+    this.view.markDirty();
   }
 
   setTrajectory(trajectory: PackedTrajectory, playheadFrame: number): void {
     this.trajectory = trajectory;
-    const n = trajectory.frameCount;
-    const points = new Float32Array(n * 3);
-    for (let i = 0; i < n; i++) {
-      for (let k = 0; k < 3; k++) points[3 * i + k] = trajectory.frames[i * STRIDE + 1 + k];
-    }
-    this.trail.geometry.dispose();
-    this.trail.geometry = new THREE.BufferGeometry();
-    this.trail.geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
-    this.travelled.geometry.dispose();
-    this.travelled.geometry = new LineGeometry();
-    // A line needs two points; a fall of one frame is a point.
-    this.travelled.geometry.setPositions(n > 1 ? points : new Float32Array(6));
-    this.rebuildGhosts();
+    const f = trajectory.frames;
+    const position = (i: number, out: Float32Array | number[], at: number) => {
+      for (let k = 0; k < 3; k++) out[at + k] = f[i * STRIDE + 1 + k];
+    };
+    this.trail.set(trajectory.frameCount, position);
+    this.travelled.set(trajectory.frameCount, position);
+    this.placeGhosts();
     this.frameFall();
     this.showFrame(playheadFrame);
   }
@@ -157,7 +171,8 @@ export class PreviewPanel {
     this.bodyPivot.position.set(f[o + 1], f[o + 2], f[o + 3]);
     this.bodyPivot.quaternion.set(f[o + 4], f[o + 5], f[o + 6], f[o + 7]);
     this.shadowBlob.position.set(f[o + 1], 0.002, f[o + 3]);
-    this.travelled.geometry.instanceCount = i; // segments up to frame i
+    this.travelled.show(i); // segments up to frame i
+    this.wind.show(t, i);
     if (this.follow) {
       const delta = this.bodyPivot.position.clone().sub(this.controls.target);
       this.controls.target.add(delta);
@@ -182,7 +197,7 @@ export class PreviewPanel {
   }
 
   private followDistance(): number {
-    const r = this.geometry?.boundingSphere?.radius ?? 0.05;
+    const r = this.geometry.boundingSphere?.radius ?? 0.05;
     const t = this.trajectory;
     let path = 0;
     for (let i = 1; t && i < t.frameCount; i++) {
@@ -227,7 +242,7 @@ export class PreviewPanel {
     const centre = box.getCenter(new THREE.Vector3());
     this.sun.position.set(centre.x + 1.5, 6, centre.z + 2.5);
     this.sun.target.position.set(centre.x, 0, centre.z);
-    const key = `${this.geometry?.uuid}/${this.follow}`;
+    const key = `${this.geometry.uuid}/${this.follow}`;
     if (key === this.lastFramed) return;
     this.lastFramed = key;
     if (this.follow) {
@@ -248,24 +263,28 @@ export class PreviewPanel {
     this.controls.update();
   }
 
-  private rebuildGhosts(): void {
-    this.ghosts.clear();
+  private placeGhosts(): void {
     const t = this.trajectory;
-    if (!t || !this.geometry) return;
+    this.ghosts.count = 0;
+    if (!t || t.frameCount === 0) return;
     const step = Math.max(1, Math.round(GHOST_INTERVAL * t.fps));
     const count = Math.min(MAX_GHOSTS, Math.floor((t.frameCount - 1) / step) + 1);
     const stride = Math.max(step, Math.ceil(t.frameCount / count));
-    for (let i = 0; i < t.frameCount; i += stride) {
+    const position = new THREE.Vector3();
+    const quaternion = new THREE.Quaternion();
+    const unit = new THREE.Vector3(1, 1, 1);
+    const matrix = new THREE.Matrix4();
+    let n = 0;
+    for (let i = 0; i < t.frameCount && n < MAX_GHOSTS; i += stride) {
+      const f = t.frames;
       const o = i * STRIDE;
-      const ghost = new THREE.Mesh(this.geometry, this.ghostMaterial);
-      ghost.position.set(t.frames[o + 1], t.frames[o + 2], t.frames[o + 3]);
-      ghost.quaternion.set(t.frames[o + 4], t.frames[o + 5], t.frames[o + 6], t.frames[o + 7]);
-      this.ghosts.add(ghost);
+      position.set(f[o + 1], f[o + 2], f[o + 3]);
+      quaternion.set(f[o + 4], f[o + 5], f[o + 6], f[o + 7]);
+      this.ghosts.setMatrixAt(n++, matrix.compose(position, quaternion, unit));
     }
-  }
-
-  /** Draws if needed; true when it drew. */
-  frame(): boolean {
-    return this.view.renderIfDirty();
+    this.ghosts.count = n;
+    this.ghosts.instanceMatrix.clearUpdateRanges();
+    this.ghosts.instanceMatrix.addUpdateRange(0, 16 * n);
+    this.ghosts.instanceMatrix.needsUpdate = true;
   }
 }

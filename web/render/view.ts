@@ -1,78 +1,65 @@
-// One WebGL view in a DOM container: its renderer, camera and scene, kept at the container's
-// size, drawn on demand (markDirty) by the app's single animation loop.
+// One view of the editor: a DOM element, the scene and camera drawn in its rectangle of the
+// stage's canvas, and an empty surface over that rectangle that takes the pointer (orbit
+// controls) as the view's own canvas did. Drawn on demand (markDirty) by the stage.
 import * as THREE from 'three';
-import { softwareRendering } from './renderer-caps.js';
+
+export interface ViewOptions {
+  background: THREE.ColorRepresentation;
+  fov?: number;
+}
+
+/** A view's rectangle in CSS pixels of the window (the stage's canvas covers the window). */
+export interface ViewRect {
+  left: number;
+  top: number;
+  width: number;
+  height: number;
+}
 
 export class View {
-  readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
   readonly camera: THREE.PerspectiveCamera;
+  /** The element the orbit controls listen on: fills the view, under its overlays. */
+  readonly surface: HTMLDivElement;
+  /** Where the view was last placed on the canvas (the stage keeps it). */
+  rect: ViewRect = { left: 0, top: 0, width: 0, height: 0 };
+  /** When the stage last drew the view, ms. */
+  lastRender = -Infinity;
   private dirty = true;
-  private lastRender = -Infinity;
-  /** Least time between two renders, ms: software rasterisers draw slowly. */
-  readonly minInterval: number;
-  private readonly resizer: ResizeObserver;
 
   constructor(
     readonly container: HTMLElement,
-    options: { background: THREE.ColorRepresentation; fov?: number; shadows?: boolean },
+    options: ViewOptions,
   ) {
-    const software = softwareRendering();
-    this.minInterval = software ? 40 : 0;
-    this.renderer = new THREE.WebGLRenderer({ antialias: !software });
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
-    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
-    if (options.shadows) {
-      this.renderer.shadowMap.enabled = true;
-      this.renderer.shadowMap.type = THREE.PCFShadowMap;
-    }
     this.scene.background = new THREE.Color(options.background);
     this.camera = new THREE.PerspectiveCamera(options.fov ?? 35, 1, 0.01, 200);
-    this.renderer.domElement.classList.add('view-canvas');
-    container.prepend(this.renderer.domElement);
-    this.resizer = new ResizeObserver(() => this.resize());
-    this.resizer.observe(container);
-    this.resize();
+    this.surface = document.createElement('div');
+    this.surface.className = 'view-surface';
+    container.prepend(this.surface);
   }
 
   markDirty(): void {
     this.dirty = true;
   }
 
-  get software(): boolean {
-    return this.minInterval > 0;
+  get needsRender(): boolean {
+    return this.dirty;
   }
 
-  /** Draws if something changed since the last render (and not too soon); true when it drew. */
-  renderIfDirty(now = performance.now()): boolean {
-    if (!this.dirty || now - this.lastRender < this.minInterval) return false;
+  /** Called by the stage when it has drawn the view. */
+  drawn(now: number): void {
     this.dirty = false;
     this.lastRender = now;
-    this.renderer.render(this.scene, this.camera);
-    return true;
   }
 
-  /** Draws now and counts the pixels that differ from the background (for tests). */
-  pixelStats(): { width: number; height: number; drawn: number; colours: number } {
-    this.renderer.render(this.scene, this.camera);
-    const gl = this.renderer.getContext();
-    const width = gl.drawingBufferWidth;
-    const height = gl.drawingBufferHeight;
-    const pixels = new Uint8Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    const bg = pixels.slice(0, 3);
-    let drawn = 0;
-    const colours = new Set<number>();
-    for (let i = 0; i < pixels.length; i += 4) {
-      const d =
-        Math.abs(pixels[i] - bg[0]) +
-        Math.abs(pixels[i + 1] - bg[1]) +
-        Math.abs(pixels[i + 2] - bg[2]);
-      if (d > 24) drawn++;
-      if (i % 64 === 0)
-        colours.add((pixels[i] >> 3) | ((pixels[i + 1] >> 3) << 5) | ((pixels[i + 2] >> 3) << 10));
+  /** Moves the view to `rect` (the stage, when the layout changed): the camera's aspect follows. */
+  place(rect: ViewRect): void {
+    this.rect = rect;
+    if (rect.width > 0 && rect.height > 0) {
+      this.camera.aspect = rect.width / rect.height;
+      this.camera.updateProjectionMatrix();
     }
-    return { width, height, drawn, colours: colours.size };
+    this.markDirty();
   }
 
   /** The CSS-pixel position of a point of the scene in the container, and its depth. */
@@ -84,22 +71,5 @@ export class View {
 
   size(): { width: number; height: number } {
     return { width: this.container.clientWidth, height: this.container.clientHeight };
-  }
-
-  private resize(): void {
-    const { width, height } = this.size();
-    if (width === 0 || height === 0) return;
-    this.renderer.setSize(width, height, false);
-    this.renderer.domElement.style.width = `${width}px`;
-    this.renderer.domElement.style.height = `${height}px`;
-    this.camera.aspect = width / height;
-    this.camera.updateProjectionMatrix();
-    this.markDirty();
-  }
-
-  dispose(): void {
-    this.resizer.disconnect();
-    this.renderer.dispose();
-    this.renderer.domElement.remove();
   }
 }

@@ -1,5 +1,6 @@
-// The editor's shell: wires the toolbar, the two hedgehog panels, the preview, parameters
-// and history to the core worker, and applies every snapshot the worker answers with.
+// The editor's shell: wires the toolbar, the two hedgehog panels, the preview (all drawn by
+// the stage's one renderer), parameters and history to the core worker, and applies every
+// snapshot the worker answers with.
 import type { Design, FieldName, HistoryEntry } from '../design/types.js';
 import { HedgehogPanel } from '../editor/hedgehog-panel.js';
 import type { PanelSettings, StrokeSink } from '../editor/hedgehog-panel.js';
@@ -11,6 +12,10 @@ import { findSymmetryPlane, mirrorEntry, mirrorMap, SYMMETRIC_ERROR } from '../e
 import { Playback } from '../preview/playback.js';
 import { playbackControls } from '../preview/playback-controls.js';
 import { PreviewPanel } from '../preview/preview-panel.js';
+import { steadyWind } from '../preview/wind-indicator.js';
+import { SharedBody } from '../render/body-geometry.js';
+import { Stage } from '../render/stage.js';
+import type { View } from '../render/view.js';
 import type { CoreClient } from '../worker/client.js';
 import type { Loaded, Snapshot } from '../design/view-model.js';
 import { HistoryList } from './history-list.js';
@@ -27,6 +32,8 @@ const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) 
 const lambdaOf = (x: number) => Math.round(10 ** x * 1e4) / 1e4;
 
 export class App {
+  /** The one WebGL renderer every view draws with. */
+  readonly stage = new Stage();
   readonly panels: Record<FieldName, HedgehogPanel>;
   readonly preview: PreviewPanel;
   readonly playback = new Playback();
@@ -57,7 +64,9 @@ export class App {
   private symmetry: { plane: SymmetryPlane; map: Int32Array } | null = null;
   /** ms from the page's time origin to the first frame with both hedgehogs and the preview. */
   startupMs: number | null = null;
-  private readonly startupDrawn = new Set<string>();
+  private readonly startupDrawn = new Set<View>();
+  /** The design's body geometry, one copy for the three views. */
+  private readonly body = new SharedBody();
   private measured = 0;
 
   constructor(private readonly startClient: () => CoreClient) {
@@ -82,6 +91,7 @@ export class App {
         title: 'Force coefficients c<sub>F</sub> <small>(drag, lift)</small>',
         unit: 'm²',
         container: byId('force-view'),
+        stage: this.stage,
         sink: sink(),
         settings: this.settings,
       }),
@@ -90,11 +100,12 @@ export class App {
         title: 'Torque coefficients c<sub>T</sub>',
         unit: 'm³',
         container: byId('torque-view'),
+        stage: this.stage,
         sink: sink(),
         settings: this.settings,
       }),
     };
-    this.preview = new PreviewPanel(byId('preview-view'));
+    this.preview = new PreviewPanel(byId('preview-view'), this.stage);
     playbackControls(byId('playback'), this.playback, this.preview);
     this.stats = new StatsReadout(byId('playback'));
     this.playback.onChange(() => this.showPlayhead());
@@ -158,10 +169,11 @@ export class App {
   open(loaded: Loaded): void {
     this.loaded = loaded;
     this.presetTitle = loaded.snapshot.name;
+    const body = this.body.of(loaded.mesh);
     (['force', 'torque'] as const).forEach((field) =>
-      this.panels[field].load(loaded.directions, loaded.mesh, loaded.originScale[field]),
+      this.panels[field].load(loaded.directions, body, loaded.originScale[field]),
     );
-    this.preview.setBody(loaded.mesh);
+    this.preview.setBody(body);
     this.findSymmetry(loaded);
     this.snapshot = null;
     this.lastCommitted = null;
@@ -329,6 +341,7 @@ export class App {
     const trajectory = snapshot.trajectory;
     this.playback.setTrajectory(trajectory.frameCount, trajectory.fps);
     this.stats.update(trajectory);
+    this.preview.setWind(steadyWind(snapshot.params.air.wind));
     this.preview.setTrajectory(trajectory, this.playback.frame);
     for (const panel of Object.values(this.panels)) {
       panel.setWindPath(trajectory.frames, trajectory.frameCount);
@@ -424,13 +437,9 @@ export class App {
     const seconds = this.lastFrameTime ? Math.min(0.1, (time - this.lastFrameTime) / 1000) : 0;
     this.lastFrameTime = time;
     this.playback.advance(seconds);
-    const drew = {
-      force: this.panels.force.frame(),
-      torque: this.panels.torque.frame(),
-      preview: this.preview.frame(),
-    };
+    const drawn = this.stage.render();
     if (this.startupMs === null && this.snapshot) {
-      for (const [view, did] of Object.entries(drew)) if (did) this.startupDrawn.add(view);
+      for (const view of drawn) this.startupDrawn.add(view);
       if (this.startupDrawn.size === 3) {
         this.startupMs = performance.now();
         performance.mark('hedgehog:first-frame');

@@ -7,22 +7,51 @@ import { App } from './app.js';
 import { describeError } from './messages.js';
 import { ShareActions } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
+import type { TestHook } from './test-hook.js';
 import { linkFromFragment } from '../share/link.js';
 
+/** Longest wait for the worker's script to arrive before the views are built, ms. */
+const WORKER_FETCH_WAIT_MS = 250;
+
+/**
+ * Resolves once the browser has fetched the worker's script (its resource timing entry, which
+ * the page records), or after `limitMs`. A worker starts only when the page's main thread
+ * gives it turns: building the views first (the WebGL context alone blocks for 0.2-0.8 s in
+ * software) would hold the core's start back by as long.
+ */
+function workerScriptFetched(limitMs: number): Promise<void> {
+  return new Promise((resolve) => {
+    const done = () => {
+      observer.disconnect();
+      clearTimeout(timer);
+      resolve();
+    };
+    const observer = new PerformanceObserver((list) => {
+      if (list.getEntries().some((e) => e.name.includes('core-worker'))) done();
+    });
+    const timer = setTimeout(done, limitMs);
+    observer.observe({ type: 'resource', buffered: true });
+  });
+}
+
 // Startup phases are marked (performance.mark 'hedgehog:…') for the benchmark's breakdown:
-// views-built, core-ready, design-loaded, then first-frame (app.ts).
+// worker-started, views-built, shaders-compiled, core-ready, design-loaded, then first-frame
+// (app.ts).
 async function main(): Promise<void> {
-  // The worker first, and a task's pause: it fetches and compiles the core while the views
-  // (three WebGL contexts) are built, instead of after them.
+  // The worker first: it fetches and compiles the core and factors the default fit while the
+  // views are built and their shaders compile, instead of after them.
   let early: CoreClient | null = CoreClient.start();
-  await new Promise((resolve) => setTimeout(resolve, 0));
+  await workerScriptFetched(WORKER_FETCH_WAIT_MS);
+  performance.mark('hedgehog:worker-started');
   const app = new App(() => {
     const client = early ?? CoreClient.start();
     early = null;
     return client;
   });
   performance.mark('hedgehog:views-built');
-  const hook = installTestHook(app);
+  void app.stage.compile().then(() => performance.mark('hedgehog:shaders-compiled'));
+  // The tests' window on the editor: only in the test build (left out of production).
+  const hook: TestHook | null = __HEDGEHOG_TEST_HOOKS__ ? installTestHook(app) : null;
   const share = new ShareActions(app);
   app.onPresetLoaded = (name) => share.presetLoaded(name);
   const loading = document.getElementById('loading') as HTMLElement;
@@ -52,7 +81,7 @@ async function main(): Promise<void> {
   // Autosave only from here on: a refused link or autosave is not written over yet.
   app.onSaved = (design, cursor) => share.autosave(design, cursor);
   loading.hidden = true;
-  hook.ready = app.snapshot !== null;
+  if (hook) hook.ready = app.snapshot !== null;
 }
 
 void main();

@@ -1,5 +1,6 @@
-// A small read-only window on the editor for the browser tests (window.__hedgehog): the
-// arrows, the fall, the history, screen positions of samples and pixel counts of each view.
+// A small window on the editor for the browser tests (window.__hedgehog): the arrows, the
+// fall, the history, screen positions of samples and pixel counts of each view, and the
+// calls that break the worker on purpose. Only in the test build (__HEDGEHOG_TEST_HOOKS__).
 import type { FieldName, HistoryEntry } from '../design/types.js';
 import type { App } from './app.js';
 
@@ -68,7 +69,8 @@ export function installTestHook(app: App): TestHook {
       const rect = app.panels[field].view.container.getBoundingClientRect();
       return app.panels[field].footprintAt({ x: x - rect.left, y: y - rect.top });
     },
-    pixels: (view) => (view === 'preview' ? app.preview.view : app.panels[view].view).pixelStats(),
+    pixels: (view) =>
+      app.stage.pixelStats(view === 'preview' ? app.preview.view : app.panels[view].view),
     message: () => app.messages.current,
     playing: () => app.playback.playing,
     pause: () => {

@@ -30,7 +30,11 @@ type Handler<K extends CallType> = (
   request: Extract<Request, { type: K }>,
 ) => Calls[K]['result'] | Promise<Calls[K]['result']>;
 
-const handlers: { [K in CallType]: Handler<K> } = {
+/** Every call but the tests' `hang`, which only the test build has (web/build-flags.d.ts). */
+type TestCall = 'hang';
+const handlers: { [K in Exclude<CallType, TestCall>]: Handler<K> } & {
+  [K in TestCall]?: Handler<K>;
+} = {
   loadPreset: (s, r) => s.loadPreset(r.name),
   applyEdit: (s, r) => s.applyEdit(r.entry, r.preview, r.mirror),
   cancelPreview: (s) => s.cancelPreview(),
@@ -43,11 +47,15 @@ const handlers: { [K in CallType]: Handler<K> } = {
   openLink: (s, r) => s.openLink(r.link, r.localMesh),
   inspectMesh: (s, r) => s.inspectMesh(r.fileName, r.bytes),
   importMesh: (s, r) => s.importMesh(r.fileName, r.bytes, r.options),
-  hang: () => {
-    for (;;) {
-      // A hung core, as the watchdog's test needs it: no answer, no message handled.
-    }
-  },
+  ...(__HEDGEHOG_TEST_HOOKS__
+    ? {
+        hang: () => {
+          for (;;) {
+            // A hung core, as the watchdog's test needs it: no answer, no message handled.
+          }
+        },
+      }
+    : {}),
 };
 
 const session = start();
@@ -87,7 +95,8 @@ scope.onmessage = (event: MessageEvent<Request>) => {
   queue = queue.then(async () => {
     let reply: Reply;
     try {
-      const handler = handlers[request.type] as Handler<CallType>;
+      const handler = handlers[request.type] as Handler<CallType> | undefined;
+      if (!handler) throw new Error(`no call "${request.type}" in this build`);
       const result = await handler(await session, request as never);
       reply = { id: request.id, type: request.type, ok: true, result } as Reply;
     } catch (error) {
