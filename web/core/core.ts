@@ -1,6 +1,7 @@
 // Typed access to the WebAssembly core: every call copies its inputs into the heap, runs one
 // C function and copies the results out (never views of the heap, which can move), so the
 // results are plain arrays that may be transferred to another thread.
+import { SIM_OFFSETS, SIM_PARAM_COUNT } from '../design/sim-layout.js';
 import type { HedgehogWasm, Ptr } from './wasm-module.js';
 
 /** Bad input refused by the core, with the core's own message. */
@@ -18,7 +19,8 @@ export type EditOpName = keyof typeof EDIT_OPS;
 export const FIT_PRIORS = { paper: 0, smooth: 1 } as const;
 export type FitPriorName = keyof typeof FIT_PRIORS;
 
-export const SIM_PARAMS = 64;
+/** Doubles in hh_simulate's parameter block (HH_SIM_PARAMS of sim_layout.h). */
+export const SIM_PARAMS = SIM_PARAM_COUNT;
 export const FRAME_VALUES = 23;
 export const SIM_ENDS = ['duration', 'ground', 'diverged'] as const;
 export type SimEnd = (typeof SIM_ENDS)[number];
@@ -48,7 +50,7 @@ export interface FieldState {
 }
 
 export interface SimulationInput {
-  /** HH_SIM_PARAMS values in the layout of hedgehog_api.h. */
+  /** SIM_PARAMS values in the layout of web/design/sim-layout.ts (sim_layout.h). */
   params: Float64Array;
   degree: number;
   force: Float64Array;
@@ -63,6 +65,16 @@ export interface SimulationResult {
   frames: Float64Array;
   frameCount: number;
   end: SimEnd;
+  /** Why the run diverged (non-finite state or loads, or a speed above 1e3 m/s, and when). */
+  note?: string;
+}
+
+/** Added-mass tensors of a mesh's equivalent ellipsoid (body frame, rows). */
+export interface AddedMass {
+  /** A, kg. */
+  translational: number[][];
+  /** B, kg m². */
+  rotational: number[][];
 }
 
 export interface MassProperties {
@@ -153,7 +165,10 @@ export class HedgehogCore {
     const k3 = this.shCount(input.degree) * 3;
     this.expectLength('force coefficients', input.force, k3);
     this.expectLength('torque coefficients', input.torque, k3);
-    const maxFrames = this.wasm._hh_sim_max_frames(input.params[33], input.params[35]);
+    const maxFrames = this.wasm._hh_sim_max_frames(
+      input.params[SIM_OFFSETS['sim.duration']],
+      input.params[SIM_OFFSETS['sim.fps']],
+    );
     if (!(maxFrames > 0)) throw new CoreError(this.lastError() || 'bad duration or fps');
     const vertices = input.contactVertices ?? new Float64Array(0);
     const [frames, count, end] = this.run(
@@ -176,11 +191,55 @@ export class HedgehogCore {
       [false, true, true],
     );
     const frameCount = count[0];
-    return {
+    const result: SimulationResult = {
       frames: frames.slice(0, frameCount * FRAME_VALUES),
       frameCount,
       end: SIM_ENDS[end[0]] ?? 'diverged',
     };
+    if (result.end === 'diverged')
+      result.note = this.wasm.UTF8ToString(this.wasm._hh_last_run_note());
+    return result;
+  }
+
+  /**
+   * The added mass of a mesh (centred on its centre of mass) from its equivalent ellipsoid
+   * (model.md): principal axes of its area (thin) or volume (solid) second moments, semi-axes
+   * half its extents, Lamb's coefficients for a fluid of this density (kg/m³).
+   */
+  addedMass(mesh: TriangleMesh, kind: 'thin' | 'solid', density: number): AddedMass {
+    const [a, b] = this.run(
+      [{ data: mesh.vertices }, { data: mesh.triangles, int: true }],
+      [9, 9],
+      ([v, t], [ao, bo]) =>
+        this.wasm._hh_added_mass(
+          v,
+          mesh.vertices.length / 3,
+          t,
+          mesh.triangles.length / 3,
+          kind === 'thin' ? 1 : 0,
+          density,
+          ao,
+          bo,
+        ),
+    );
+    const rows = (m: Float64Array) =>
+      [0, 1, 2].map((r) => Array.from(m.subarray(3 * r, 3 * r + 3)));
+    return { translational: rows(a), rotational: rows(b) };
+  }
+
+  /**
+   * The thin-shape rotational-lift coefficients c_R (m³, per body axis) of a mesh centred on
+   * its centre of mass: π ∫ ℓ(s)² ds over the chords in the plane of its two largest
+   * principal extents (presets/rotational_lift.h).
+   */
+  rotationalLift(mesh: TriangleMesh): [number, number, number] {
+    const [c] = this.run(
+      [{ data: mesh.vertices }, { data: mesh.triangles, int: true }],
+      [3],
+      ([v, t], [o]) =>
+        this.wasm._hh_rotational_lift(v, mesh.vertices.length / 3, t, mesh.triangles.length / 3, o),
+    );
+    return [c[0], c[1], c[2]];
   }
 
   massProperties(mesh: TriangleMesh, kind: 'thin' | 'solid', density: number): MassProperties {

@@ -42,6 +42,7 @@ export interface HedgehogWasm {
   _hh_fit_arrows(fitter: number, target: Ptr, aOut: Ptr, cOut: Ptr): number;
   _hh_arrows(fitter: number, A: Ptr, cOut: Ptr): number;
 
+  _hh_last_run_note(): Ptr;
   _hh_sim_max_frames(duration: number, fps: number): number;
   _hh_simulate(
     params: Ptr,
@@ -67,6 +68,23 @@ export interface HedgehogWasm {
     mass: Ptr,
     com: Ptr,
     inertia: Ptr,
+  ): number;
+  _hh_added_mass(
+    vertices: Ptr,
+    nVertices: number,
+    triangles: Ptr,
+    nTris: number,
+    thin: number,
+    density: number,
+    aOut: Ptr,
+    bOut: Ptr,
+  ): number;
+  _hh_rotational_lift(
+    vertices: Ptr,
+    nVertices: number,
+    triangles: Ptr,
+    nTris: number,
+    cOut: Ptr,
   ): number;
   _hh_sample_mesh_fields(
     vertices: Ptr,
