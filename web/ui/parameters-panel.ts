@@ -189,6 +189,8 @@ export class ParametersPanel {
   private view: ParameterView | null = null;
   /** The input whose change waits to be committed, and its timer. */
   private pending: { field: Field; input: HTMLInputElement; timer: number } | null = null;
+  /** The last value committed, so that the change event that follows it is not sent again. */
+  private committed: { input: HTMLInputElement; value: string } | null = null;
 
   constructor(
     form: HTMLFormElement,
@@ -230,6 +232,7 @@ export class ParametersPanel {
   /** Shows the parameters at the history's cursor (an input being typed in keeps its text). */
   show(view: ParameterView): void {
     this.view = view;
+    this.committed = null;
     for (const [field, input] of this.inputs) {
       if (document.activeElement === input && this.pending?.input === input) continue;
       input.value = String(+(field.get(view) * (field.scale ?? 1)).toPrecision(4));
@@ -242,10 +245,15 @@ export class ParametersPanel {
     if (!pending) return false;
     clearTimeout(pending.timer);
     this.pending = null;
+    this.committed = { input: pending.input, value: pending.input.value };
     return this.send(pending.field, pending.input, false);
   }
 
   private edited(field: Field, input: HTMLInputElement): void {
+    // The change event after Enter or leaving the input: that value is committed already.
+    if (!this.pending && this.committed?.input === input && this.committed.value === input.value) {
+      return;
+    }
     if (this.pending && this.pending.input !== input) this.commitPending();
     if (this.pending) clearTimeout(this.pending.timer);
     const timer = window.setTimeout(() => this.commitPending(), COMMIT_DELAY_MS);

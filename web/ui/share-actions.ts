@@ -7,7 +7,8 @@ import { designToJson } from '../design/serialize.js';
 import { framesFromFlat, trajectoryToCsv, trajectoryToJson } from '../design/trajectory.js';
 import type { Trajectory } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
-import { parseDesignText } from '../design/validate.js';
+import { parseJsonText } from '../design/json-text.js';
+import { parseDesign } from '../design/validate.js';
 import { MAX_IMPORT_BYTES, type MeshData } from '../engine/mesh-import.js';
 import { motionToGlb } from '../share/gltf-export.js';
 import type { LinkContent, PresetOrigin } from '../share/link.js';
@@ -188,8 +189,10 @@ export class ShareActions {
   /** Opens a design file's text; a bad file leaves the design as it was. */
   async openDesignText(text: string, fileName: string): Promise<void> {
     let design: Design;
+    let raw: unknown;
     try {
-      design = parseDesignText(text);
+      raw = parseJsonText(text, 'design');
+      design = parseDesign(raw);
     } catch (error) {
       const reason = error instanceof InputError ? error.message : describeError(error);
       this.app.messages.error(`${fileName} is not a design file: ${reason}`);
@@ -202,7 +205,9 @@ export class ShareActions {
         await this.app.client.loadPreset(name);
         await this.presetLoaded(name);
       }
-      const loaded = await this.app.client.openDesign(design);
+      // The file as written: the worker reads it again, with the preset's values for keys a
+      // preset design lacks (which the checked copy here has as zeros).
+      const loaded = await this.app.client.openDesign(raw);
       this.app.open(loaded);
       this.app.showPresetOf(design);
       this.app.messages.info([`Opened ${fileName}.`, ...(loaded.notes ?? [])].join(' '));
