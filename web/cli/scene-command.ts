@@ -68,6 +68,7 @@ export async function sceneCommand(core: HedgehogCore, argv: string[]): Promise<
   const { scene, ignored } = parseSceneText(readInput(path, 'scene'), filesBeside(path));
   for (const key of ignored) process.stderr.write(`hedgehog scene: ${key}: unknown key, ignored\n`);
   const prepared = await prepareScene(core, publicAssets, scene);
+  for (const note of prepared.notes) process.stderr.write(`hedgehog scene: ${note}\n`);
   const runner = threads === 1 ? inThreadRunner(core, prepared) : workerRunner(prepared, threads);
   const run = await runScene(prepared, runner, { onProgress: progressLine() });
   const data =

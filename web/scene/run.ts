@@ -6,6 +6,7 @@ import type { HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.
 import type { Trajectory } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
 import { bodyMesh, scaledMesh } from '../engine/body-mesh.js';
+import { DesignDocument } from '../engine/design-document.js';
 import { localBodyMesh } from '../engine/mesh-import.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { simulateRaw, toTrajectory } from '../engine/simulation.js';
@@ -13,7 +14,7 @@ import { designBodyKind } from './body-kind.js';
 import type { ObjectDraw, ObjectKeys } from './objects.js';
 import { drawObjects, objectDesign, objectKeys } from './objects.js';
 import { scaledFields } from './scaling.js';
-import type { BodyKind, Scene } from './scene.js';
+import type { BodyKind, Scene, SceneDesign } from './scene.js';
 import { checkSceneObjects } from './validate.js';
 
 /** A scene ready to run: what every object needs, plain data (it crosses to workers). */
@@ -29,14 +30,38 @@ export interface PreparedScene {
   /** Per design: whether its mesh is the stand-in box of its body (mesh-import.ts). */
   standIn: boolean[];
   draws: ObjectDraw[];
+  /** What opening the designs noted (a stand-in mesh), for the user. */
+  notes: string[];
+}
+
+/** The scene's designs opened as `hedgehog simulate` opens a design file (engine/design-document.ts). */
+async function openedDesigns(
+  core: HedgehogCore,
+  source: AssetSource,
+  scene: Scene,
+  notes: string[],
+): Promise<Scene> {
+  const designs: SceneDesign[] = [];
+  for (const [j, entry] of scene.designs.entries()) {
+    if (entry.input === undefined) {
+      designs.push(entry);
+      continue;
+    }
+    const opened = await DesignDocument.read(core, source, entry.input);
+    for (const note of opened.notes) notes.push(`designs[${j}]: ${note}`);
+    designs.push({ ...entry, design: opened.document.designAt(), input: undefined });
+  }
+  return { ...scene, designs };
 }
 
 /** The scene's designs' materials and meshes, its objects checked at the extreme sizes, drawn. */
 export async function prepareScene(
   core: HedgehogCore,
   source: AssetSource,
-  scene: Scene,
+  given: Scene,
 ): Promise<PreparedScene> {
+  const notes: string[] = [];
+  const scene = await openedDesigns(core, source, given, notes);
   const kinds: BodyKind[] = [];
   const meshes: (TriangleMesh | null)[] = [];
   const standIn: boolean[] = [];
@@ -47,7 +72,7 @@ export async function prepareScene(
     standIn.push(localBodyMesh(entry.design)?.placeholder === true);
   }
   checkSceneObjects(scene, kinds);
-  return { scene, kinds, meshes, standIn, draws: drawObjects(scene) };
+  return { scene, kinds, meshes, standIn, draws: drawObjects(scene), notes };
 }
 
 /** Object i's design (formats.md: an ordinary design whose simulate gives its frames). */

@@ -11,6 +11,12 @@ export interface SceneDesign {
   /** The design's file name as the scene gives it (relative to the scene file), or null: inline. */
   source: string | null;
   design: Design;
+  /**
+   * The design as the file gave it (JSON), where it came from a file or inline: prepareScene
+   * opens it as `hedgehog simulate` and the editor do (its preset's values where it lacks
+   * them, its history replayed, engine/design-document.ts) and uses that design.
+   */
+  input?: unknown;
   /** > 0; object i draws design j with probability weight_j / Σ weights. */
   weight: number;
   /** Thin shell or solid for the size law; undefined: decided from the design (scaling.ts). */

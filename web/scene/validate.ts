@@ -21,7 +21,7 @@ import {
 } from '../design/readers.js';
 import { layoutField } from '../design/sim-layout.js';
 import type { Design, Vec3 } from '../design/types.js';
-import { parseDesign, parseDesignText } from '../design/validate.js';
+import { parseDesign } from '../design/validate.js';
 import { emitterBottom } from './emitter.js';
 import type { ObjectDraw } from './objects.js';
 import { objectDesign } from './objects.js';
@@ -110,7 +110,7 @@ function readDesignRef(
   value: unknown,
   path: string,
   files: DesignFiles | undefined,
-): [Design, string | null] {
+): [Design, string | null, unknown] {
   if (typeof value === 'string') {
     if (value === '') fail(path, 'expected a file name or an inline design');
     if (!files) fail(path, `${value}: design files cannot be read here; give the design inline`);
@@ -121,7 +121,8 @@ function readDesignRef(
       fail(path, `${value}: ${(error as Error).message}`);
     }
     try {
-      return [parseDesignText(text), value];
+      const input = parseJsonText(text, 'design');
+      return [parseDesign(input), value, input];
     } catch (error) {
       if (!(error instanceof InputError)) throw error;
       fail(path, `${value}: ${error.message}`);
@@ -130,7 +131,7 @@ function readDesignRef(
   if (value === undefined) fail(path, 'missing (a design file name or an inline design)');
   const object = readObject(value, path);
   try {
-    return [parseDesign(object), null];
+    return [parseDesign(object), null, object];
   } catch (error) {
     if (!(error instanceof InputError)) throw error;
     const inner = error.path === '' ? path : keyPath(path, error.path);
@@ -153,12 +154,12 @@ function readDesigns(
   return list.map((entry, i) => {
     const path = indexPath('designs', i);
     const get = section(entry, path, ignored, ['design', 'weight', 'material']);
-    const [design, source] = readDesignRef(get('design'), keyPath(path, 'design'), files);
+    const [design, source, input] = readDesignRef(get('design'), keyPath(path, 'design'), files);
     const weightPath = keyPath(path, 'weight');
     const weight = get('weight') === undefined ? 1 : readNumber(get('weight'), weightPath);
     if (!(weight > 0 && weight <= 1e6)) fail(weightPath, `${weight} must be in (0, 1e6]`);
     const material = get('material');
-    const out: SceneDesign = { source, design, weight };
+    const out: SceneDesign = { source, design, input, weight };
     if (material !== undefined) {
       if (material !== 'thin' && material !== 'solid') {
         fail(keyPath(path, 'material'), `expected "thin" or "solid", got ${describe(material)}`);
