@@ -101,6 +101,102 @@ describe('a version-1 link', () => {
   });
 });
 
+/** A design with params entries and every key added to version 1 since the first golden. */
+function paramsDesign(): Design {
+  const rows = (s: number) => [0, 1, 2, 3].map((k) => [s * (k + 1), 0 - s * k, 0.25 * s]);
+  return parseDesign({
+    name: 'golden params',
+    degree: 1,
+    samples: 12,
+    lambda: 0.25,
+    body: {
+      mass: 0.003,
+      inertia: [
+        [2e-6, 0, 0],
+        [0, 3e-6, 0],
+        [0, 0, 2e-6],
+      ],
+      mesh: null,
+      addedMass: {
+        translational: [
+          [1e-4, 0, 0],
+          [0, 3e-4, 0],
+          [0, 0, 1e-4],
+        ],
+      },
+      meshScale: 1.5,
+    },
+    air: {
+      wind: [0.5, 0, 0],
+      rotationalLift: [1e-3, 0, 2e-3],
+      gust: { seed: 42, intensity: [0.4, 0.1], band: [0.1, 3] },
+    },
+    initial: { position: [0, 5, 0] },
+    sim: { duration: 5, start: 2.5 },
+    fit: { prior: 'smooth' },
+    force: { coefficients: rows(0.001) },
+    torque: { coefficients: rows(0.0001) },
+    origin: { force: rows(0.001), torque: rows(0.0001) },
+    history: [
+      {
+        field: 'force',
+        op: 'scale',
+        indices: [1, 4, 7],
+        weights: [1, 0.5, 0.25],
+        factor: 1.6,
+        lambda: 1,
+      },
+      {
+        op: 'params',
+        set: { 'initial.position': [0, 5, 0], 'air.wind': [0.5, 0, 0] },
+        from: { 'initial.position': [0, 2, 0], 'air.wind': [0, 0, 0] },
+      },
+      {
+        op: 'params',
+        set: { lambda: 0.25, 'fit.prior': 'smooth' },
+        from: { lambda: 1, 'fit.prior': 'paper' },
+      },
+      { field: 'torque', op: 'smooth', indices: [0, 2, 3], strength: 0.5, lambda: 0.25 },
+    ],
+  });
+}
+
+/** Pinned too (version 1 with params entries): it must keep opening to paramsDesign(). */
+const GOLDEN_PARAMS =
+  'h1.dVRLz9owEPwrlc8mygM-tZx7bE-VekE5GGKMJcdObYeqivjvHb8gUJpDHruzs7uz6yxk4E4KTfYLORs7Mk_25MIHw' +
+  'S9GbLKPkiu3ThqgGko0GzlAwqiB608Ts2x0gAxcWA4HEI6Nk-IO7y0lio3HgZF9XbU7So5m-BNyjczBX1d13VEiNbdeA' +
+  'nM4BAuulta07ukB92ToymcxtH1Pycjdhez1rBQlbBj48D3SLsRbpp1iHjUzdedtnllfOJvAaI1fRz0CVs_-ljL_ODEVG' +
+  'q52MDBpQ2JI4qRHi03Vhn5_Sz2Aqa52iWKV4KtlIrj-cXyTZ0whlhwrxrMFQMwO5oU4zkG5hbRS-5IO6C2QDXBHllM2t' +
+  'OtvKE1Yds0guvlSfQYpYFJLaI42FzIZkMTxAoFC4TVWcp0KKjXSQH7lypwKWSqcaTErZn--epDZyTGKMtvMBEUGNJFaI' +
+  '-cJw_qoQ4VmDkXj1XlmgWijqGcZO56sNFCXuNEYfyHBYewJ0i949cb-mvM7qhay7HIApMEXFet2F4YY9KSb7Hgyd8mM7' +
+  'Xsyb5MZ-5LN6LqkXa9W3Mx7VElSsqw8XVzhx5XzlsQrZE79JuKOjDO-SIeKgvgHNC-5gppZBMgyBfHitj7OY9CfnRAUd' +
+  'vXjRg9YFywMnoGX7sKtxb2n0QDHkojuJ97xOJ28SNWbLcKhqF5OQBieNXEt3gZCgpfAFHb7fwHPfxjsTPVmYXLOdfcr4' +
+  'MQmbklOUuTLIy76Ja7XH5rzlmsBB76xsrED_EnQw2m2LpB3t78';
+
+describe('a version-1 link with params entries and the newer keys', () => {
+  it('is the pinned text', () => {
+    expect(encodeLink(paramsDesign(), { cursor: 3 })).toBe(GOLDEN_PARAMS);
+  });
+
+  it('the pinned text opens to the design, its history and cursor', () => {
+    const result = decodeLink(GOLDEN_PARAMS);
+    if (!result.ok) throw new Error(result.message);
+    const design = paramsDesign();
+    expect(result.content.cursor).toBe(3);
+    expect(withoutCoefficients(result.content.design)).toEqual(withoutCoefficients(design));
+    expect(result.content.design.history).toEqual(design.history);
+  });
+
+  it('the first pinned link still opens with every newer key at its default', () => {
+    const result = decodeLink(GOLDEN);
+    if (!result.ok) throw new Error(result.message);
+    expect(result.content.design.fit.prior).toBe('paper');
+    expect(result.content.design.sim.start).toBe(0);
+    expect(result.content.design.air.gust.intensity).toEqual([0, 0]);
+    expect(result.content.presetDefaulted).toEqual([]);
+  });
+});
+
 /** A design as the editor makes it: preset origin named by fingerprint, 50 brush strokes. */
 function presetLink(): string {
   let seed = 12345;
