@@ -6,10 +6,11 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 import type { EditRequest, HedgehogCore } from '../core/core.js';
+import type { Design } from '../design/types.js';
 import { packageRoot } from '../core/load-node.js';
 import { designFields } from '../engine/editing.js';
 import { buildPreset } from '../engine/preset-library.js';
-import { contactVertices } from '../engine/body-mesh.js';
+import { bodyMesh, contactVertices } from '../engine/body-mesh.js';
 import { ensembleStarts } from '../engine/ensemble.js';
 import { simulateRaw, simulationParams } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
@@ -60,9 +61,13 @@ function shEvalNs(core: HedgehogCore, degree: number, count: number, definition:
   try {
     wasm.HEAPF64.set(dirs, dirPtr >> 3);
     const evaluate = definition ? wasm._hh_sh_eval_definition : wasm._hh_sh_eval;
-    const ms = time(() => {
-      for (let i = 0; i < count; i++) evaluate.call(wasm, degree, dirPtr + 24 * i, 1, outPtr);
-    }, 20, 3);
+    const ms = time(
+      () => {
+        for (let i = 0; i < count; i++) evaluate.call(wasm, degree, dirPtr + 24 * i, 1, outPtr);
+      },
+      20,
+      3,
+    );
     return (ms * 1e6) / count;
   } finally {
     wasm._free(dirPtr);
@@ -71,6 +76,26 @@ function shEvalNs(core: HedgehogCore, degree: number, count: number, definition:
 }
 
 const round = (x: number, digits = 4) => Number(x.toPrecision(digits));
+
+/**
+ * The leaf with every term beyond OmniAD (targets.md simulate_full_ms): added mass and
+ * rotational lift estimated from its mesh, a wind of (1, 0, 0.3) m/s with gusts (seed 5,
+ * σ = [0.6, 0.2] m/s, band [0.1, 3] Hz, as vectors/full_model_fall.json), dropped from 30 m
+ * so that its 10 s fall does not land.
+ */
+export async function fullModelLeaf(core: HedgehogCore, leaf: Design): Promise<Design> {
+  const mesh = await bodyMesh(core, publicAssets, leaf);
+  if (!mesh) throw new Error('bench: the leaf preset has no mesh');
+  const design = structuredClone(leaf);
+  const added = core.addedMass(mesh, 'thin', design.air.density);
+  design.body.addedMass = { translational: added.translational, rotational: added.rotational };
+  design.air.rotationalLift = core.rotationalLift(mesh);
+  design.air.wind = [1, 0, 0.3];
+  design.air.gust = { seed: 5, intensity: [0.6, 0.2], band: [0.1, 3] };
+  design.initial.position = [0, 30, 0];
+  design.sim.duration = 10;
+  return design;
+}
 
 export async function benchFigures(core: HedgehogCore): Promise<Record<string, unknown>> {
   const leaf = await buildPreset(core, publicAssets, 'leaf');
@@ -89,10 +114,14 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
   const fitMs = time(() => fitter.edit(request), 200, 20);
   // The paper's form as the paper uses it: (Y^T Y + λI) factored and solved for every edit;
   // and the same dense form with its factor kept between edits.
-  const fitDirectMs = time(() => {
-    fitter.dropDenseFactor();
-    fitter.editDense(request);
-  }, 20, 1);
+  const fitDirectMs = time(
+    () => {
+      fitter.dropDenseFactor();
+      fitter.editDense(request);
+    },
+    20,
+    1,
+  );
   const fitDirectCachedMs = time(() => fitter.editDense(request), 20, 2);
 
   const shNs = shEvalNs(core, leaf.degree, 1000, false);
@@ -107,10 +136,29 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     design.force.coefficients[0][0] += 1e-12 * ++run;
     return design;
   };
-  const simulateMs = timeEach(freshLeaf, (d) => simulateRaw(core, d, { contactVertices: vertices }));
+  const simulateMs = timeEach(freshLeaf, (d) =>
+    simulateRaw(core, d, { contactVertices: vertices }),
+  );
   const simulateWarmMs = time(() => simulateRaw(core, leaf, { contactVertices: vertices }), 20, 2);
   const simulateExactMs = time(
     () => simulateRaw(core, leaf, { contactVertices: vertices, exact: true }),
+    20,
+    1,
+  );
+  const full = await fullModelLeaf(core, leaf);
+  let fullRun = 0;
+  const freshFull = () => {
+    const design = structuredClone(full);
+    design.force.coefficients[0][0] += 1e-12 * ++fullRun;
+    return design;
+  };
+  const fullEnd = simulateRaw(core, full, { contactVertices: vertices }).end;
+  if (fullEnd !== 'duration') throw new Error(`bench: the full-model leaf ended "${fullEnd}"`);
+  const simulateFullMs = timeEach(freshFull, (d) =>
+    simulateRaw(core, d, { contactVertices: vertices }),
+  );
+  const simulateFullExactMs = time(
+    () => simulateRaw(core, full, { contactVertices: vertices, exact: true }),
     20,
     1,
   );
@@ -139,6 +187,8 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     simulate_ms: round(simulateMs),
     simulate_warm_ms: round(simulateWarmMs),
     simulate_exact_ms: round(simulateExactMs),
+    simulate_full_ms: round(simulateFullMs),
+    simulate_full_exact_ms: round(simulateFullExactMs),
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
     ...sceneFigures,

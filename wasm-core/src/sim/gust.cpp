@@ -1,6 +1,7 @@
 // Gusty wind: partials, phases and the exact evaluation of w and wdot (maths in gust.h).
 #include "sim/gust.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hedgehog {
@@ -8,6 +9,26 @@ namespace hedgehog {
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kStillWind = 1e-9;  // m/s: below it the gusts do not travel
+constexpr double kMaxFineAngle = 0.25;  // rad: |omega e| on the grid (see gust.h)
+
+// 1 / (2k)! and 1 / (2k + 1)!, k = 0 ... 6.
+constexpr double kInverseEven[7] = {1.0, 1.0 / 2, 1.0 / 24, 1.0 / 720, 1.0 / 40320,
+                                    1.0 / 3628800, 1.0 / 479001600};
+constexpr double kInverseOdd[7] = {1.0, 1.0 / 6, 1.0 / 120, 1.0 / 5040, 1.0 / 362880,
+                                   1.0 / 39916800, 1.0 / 6227020800};
+
+// cos x and sin x for |x| <= 0.25 by their Taylor series to x^12 and x^13, Horner in x^2:
+// p <- 1 / (2k)! - x^2 p from k = 6 down to 0 (and the same with the odd factorials).
+inline void small_angle_cos_sin(double x, double& c, double& s) {
+  const double x2 = x * x;
+  double pc = kInverseEven[6], ps = kInverseOdd[6];
+  for (int k = 5; k >= 0; --k) {
+    pc = kInverseEven[k] - x2 * pc;
+    ps = kInverseOdd[k] - x2 * ps;
+  }
+  c = pc;
+  s = x * ps;
+}
 }  // namespace
 
 std::uint64_t SplitMix64::next_bits() {
@@ -35,14 +56,30 @@ GustField::GustField(const Vec3& mean_wind, const GustParams& gust)
   }
   const double c = std::sqrt(2 / sum);  // sum_j alpha_j^2 / 2 = 1
   for (double& a : amplitude_) a *= c;
+  const double omega_max = *std::max_element(omega_, omega_ + kPartials);
+  while (omega_max * grid_ / 2 > kMaxFineAngle) grid_ /= 2;
+  inv_grid_ = 1 / grid_;
 
   SplitMix64 random(gust.seed);
   for (int a = 0; a < 3; ++a)
     for (int j = 0; j < kPartials; ++j) {
       const double phi = kTwoPi * random.next_uniform();
-      cos_phase_[a][j] = std::cos(phi);
-      sin_phase_[a][j] = std::sin(phi);
+      p_[a][j] = amplitude_[j] * std::cos(phi);
+      q_[a][j] = amplitude_[j] * std::sin(phi);
     }
+}
+
+const GustField::GridPoint& GustField::grid_point(long long k) const {
+  GridPoint& p = cache_[std::size_t(k) % kCached];
+  if (p.ready && p.k == k) return p;
+  const double tau = double(k) * grid_;
+  for (int j = 0; j < kPartials; ++j) {
+    p.c[j] = std::cos(omega_[j] * tau);
+    p.s[j] = std::sin(omega_[j] * tau);
+  }
+  p.k = k;
+  p.ready = true;
+  return p;
 }
 
 WindSample GustField::at(double t, const Vec3& x, const Vec3& v) const {
@@ -52,16 +89,18 @@ WindSample GustField::at(double t, const Vec3& x, const Vec3& v) const {
   const double tau = t + start_ - x.dot(advection_);
   const double dtau = 1 - v.dot(advection_);
   double g[3] = {0, 0, 0}, dg[3] = {0, 0, 0};
+  const double index = std::floor(tau * inv_grid_ + 0.5);
+  const double fine = tau - index * grid_;  // |fine| <= grid / 2
+  const GridPoint& point = grid_point((long long)index);
   for (int j = 0; j < kPartials; ++j) {
-    const double theta = omega_[j] * tau;
-    const double c = std::cos(theta), s = std::sin(theta);
-    const double a = amplitude_[j], da = omega_[j] * a;
-    for (int k = 0; k < 3; ++k) {
-      // cos(theta + phi) and sin(theta + phi)
-      const double cp = c * cos_phase_[k][j] - s * sin_phase_[k][j];
-      const double sp = s * cos_phase_[k][j] + c * sin_phase_[k][j];
-      g[k] += a * cp;
-      dg[k] -= da * sp;
+    double cf, sf;
+    small_angle_cos_sin(omega_[j] * fine, cf, sf);
+    const double c = point.c[j] * cf - point.s[j] * sf;  // cos(omega_j tau)
+    const double s = point.s[j] * cf + point.c[j] * sf;  // sin(omega_j tau)
+    const double wc = omega_[j] * c, ws = omega_[j] * s;
+    for (int a = 0; a < 3; ++a) {
+      g[a] += c * p_[a][j] - s * q_[a][j];
+      dg[a] -= ws * p_[a][j] + wc * q_[a][j];
     }
   }
   for (int k = 0; k < 3; ++k) {

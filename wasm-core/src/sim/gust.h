@@ -12,6 +12,16 @@
 //   g_a'(tau) = -sum_j 2 pi f_j alpha_j sin(2 pi f_j tau + phi_a,j).
 // Evaluation: the three axes share f_j and tau, so one sin/cos pair per partial,
 //   cos(theta_j + phi) = cos theta_j cos phi - sin theta_j sin phi (cos phi, sin phi stored).
+// And theta_j = omega_j tau (omega_j = 2 pi f_j) by angle addition from a grid of times
+// tau = k D + e, |e| <= D / 2, D = 2^-n s the largest with omega_max D / 2 <= 0.25:
+//   cos(omega k D + omega e) = cos(omega k D) cos(omega e) - sin(omega k D) sin(omega e),
+// where the grid point's 16 (cos, sin) pairs come from std::cos / std::sin once per grid
+// point (kept in a small cache: a trajectory's tau moves by ~ h per step) and those of
+// |omega e| <= 0.25 from their Taylor series to x^12 and x^13 (remainder < 1e-19). Same
+// values to rounding as 16 calls of std::cos and std::sin per evaluation, at a fifth of the
+// cost. With c_j, s_j = cos, sin(omega_j tau) and the per-axis constants
+//   P_a,j = alpha_j cos phi_a,j, Q_a,j = alpha_j sin phi_a,j:
+//   g_a = sum_j c_j P_a,j - s_j Q_a,j,   g_a' = -sum_j omega_j (s_j P_a,j + c_j Q_a,j).
 #pragma once
 
 #include <cstdint>
@@ -64,7 +74,18 @@ class GustField {
   double sigma_[3] = {0, 0, 0};
   double omega_[kPartials] = {};      // 2 pi f_j
   double amplitude_[kPartials] = {};  // alpha_j
-  double cos_phase_[3][kPartials] = {}, sin_phase_[3][kPartials] = {};
+  double p_[3][kPartials] = {}, q_[3][kPartials] = {};  // alpha_j cos phi, alpha_j sin phi
+  double grid_ = 1, inv_grid_ = 1;  // D and 1 / D, s
+
+  // cos and sin of omega_j k D at one grid point k.
+  struct GridPoint {
+    long long k = -1;
+    bool ready = false;
+    double c[kPartials], s[kPartials];
+  };
+  static constexpr int kCached = 4;  // grid points kept, direct-mapped by k mod kCached
+  mutable GridPoint cache_[kCached];
+  const GridPoint& grid_point(long long k) const;
 };
 
 }  // namespace hedgehog
