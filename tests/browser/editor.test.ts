@@ -286,6 +286,12 @@ describe('the editor', () => {
     expect(after.frames[2]).toBeCloseTo(4, 1);
     expect(after.frames.length).toBeGreaterThan(before.frames.length);
     expect(after.force).toEqual(before.force);
+    // The change is one history entry; undo gives the fall back (and the next tests a clean
+    // history: their first stroke drops the undone entry).
+    expect(after.entries).toBe(before.entries + 1);
+    await page.click('#undo');
+    await settle(page);
+    expect((await observe(page)).frames).toEqual(before.frames);
   });
 
   it('left no console error behind', () => {
@@ -344,10 +350,24 @@ describe('the mirror option', () => {
     expect(ratio).toBeGreaterThan(1 + 0.8 * (edit.factor! - 1));
     expect(imageRatio).toBeGreaterThan(1 + 0.8 * (edit.factor! - 1));
     expect(Math.abs(imageRatio - ratio) / ratio).toBeLessThan(0.1);
-    const { changedIn, changedOut } = leakage(before.force, after.force, [
-      ...edit.indices,
-      ...mirrored.indices,
-    ]);
+    // "Far": more than twice the brush radius on screen from every brushed arrow (the
+    // presets' smooth prior spreads an edit smoothly into its near neighbours by design).
+    const brushed = [...edit.indices, ...mirrored.indices];
+    const near = await page.evaluate(
+      ([brushed, radius]) => {
+        const hook = window.__hedgehog!;
+        const count = hook.arrows('force').length / 3;
+        const at = brushed.map((i) => hook.screenOf('force', i));
+        const out: number[] = [];
+        for (let i = 0; i < count; i++) {
+          const s = hook.screenOf('force', i);
+          if (at.some((b) => Math.hypot(b.x - s.x, b.y - s.y) <= 2 * radius)) out.push(i);
+        }
+        return out;
+      },
+      [brushed, Number(await page.inputValue('#brush'))] as const,
+    );
+    const { changedIn, changedOut } = leakage(before.force, after.force, [...brushed, ...near]);
     expect(changedOut).toBeLessThan(0.15 * changedIn);
     expect(after.frames).not.toEqual(before.frames);
 

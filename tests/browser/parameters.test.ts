@@ -24,7 +24,7 @@ describe('the parameters panel', () => {
   it('a typed drop height is one undoable step, listed in words and carried by the link', async () => {
     const { page, errors } = await openEditor(browser, url());
     await page.evaluate(() => window.__hedgehog!.pause());
-    const input = page.locator('#param-drop-height');
+    const input = page.locator('#param-dropHeight-0');
     const oldValue = await input.inputValue();
     const before = await page.evaluate(() => window.__hedgehog!.trajectory());
     expect(Number(oldValue)).toBeCloseTo(startHeight(before.frames), 3);

@@ -12,6 +12,7 @@ import type { ParameterView } from '../design/view-model.js';
 export type ParamSet = Record<string, unknown>;
 
 interface Field {
+  /** The input's id after `param-` (names the tests and older pages used). */
   id: string;
   label: string;
   unit: string;
@@ -62,7 +63,7 @@ function component(
 
 function tilt(i: number, axis: string): Field {
   return {
-    id: `tilt-${axis}`,
+    id: `initialTiltDegrees-${i}`,
     label: `Tilt ${axis}`,
     unit: '°',
     step: 5,
@@ -81,7 +82,7 @@ function tilt(i: number, axis: string): Field {
 
 const FIELDS: Field[] = [
   {
-    id: 'drop-height',
+    id: 'dropHeight-0',
     label: 'Drop height',
     unit: 'm',
     step: 0.1,
@@ -95,7 +96,7 @@ const FIELDS: Field[] = [
     },
   },
   {
-    id: 'duration',
+    id: 'duration-0',
     label: 'Duration',
     unit: 's',
     step: 0.5,
@@ -105,7 +106,7 @@ const FIELDS: Field[] = [
     set: (_, value) => ({ 'sim.duration': value }),
   },
   {
-    id: 'mass',
+    id: 'mass-0',
     label: 'Mass',
     unit: 'g',
     step: 0.1,
@@ -123,7 +124,7 @@ const FIELDS: Field[] = [
     },
   },
   {
-    id: 'air-density',
+    id: 'airDensity-0',
     label: 'Air density',
     unit: 'kg/m³',
     step: 0.05,
@@ -135,7 +136,7 @@ const FIELDS: Field[] = [
   ...(['x', 'y', 'z'] as const).map((axis, i) => tilt(i, axis)),
   ...(['x', 'y', 'z'] as const).map((axis, i) =>
     component(
-      `spin-${axis}`,
+      `initialSpin-${i}`,
       `Spin ${axis}`,
       'rad/s',
       0.5,
@@ -146,7 +147,7 @@ const FIELDS: Field[] = [
   ),
   ...(['x', 'z'] as const).map((axis) =>
     component(
-      `throw-${axis}`,
+      `initialVelocity-${axis === 'x' ? 0 : 2}`,
       `Throw ${axis}`,
       'm/s',
       0.1,
@@ -157,7 +158,7 @@ const FIELDS: Field[] = [
   ),
   ...(['x', 'z'] as const).map((axis) =>
     component(
-      `wind-${axis}`,
+      `wind-${axis === 'x' ? 0 : 2}`,
       `Wind ${axis}`,
       'm/s',
       0.1,
