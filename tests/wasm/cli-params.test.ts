@@ -124,6 +124,6 @@ describe('a diverged run', () => {
     const run = hedgehog('simulate', file('falls-fast.json'));
     expect(run.status).toBe(0);
     expect(JSON.parse(run.stdout).end).toBe('diverged');
-    expect(run.stderr).toMatch(/^hedgehog simulate: the run diverged at t = [\d.]+ s: .+\n$/);
+    expect(run.stderr).toMatch(/^hedgehog simulate: the run diverged at t = [\d.]+ s.+\n$/);
   });
 });

@@ -120,11 +120,8 @@ export async function simulateCommand(core: HedgehogCore, argv: string[]): Promi
   const trajectory = toTrajectory(design, result);
   // A diverged run is still a result: its frames up to the divergence, and why, on stderr.
   if (result.end === 'diverged') {
-    const note = (result as { note?: unknown }).note;
-    const why = typeof note === 'string' && note !== '' ? note : 'the state stopped being finite';
-    process.stderr.write(
-      `hedgehog simulate: the run diverged at t = ${lastTime(trajectory)} s: ${why}\n`,
-    );
+    const why = result.note || `diverged at t = ${lastTime(trajectory)} s (not finite)`;
+    process.stderr.write(`hedgehog simulate: the run ${why}\n`);
   }
   if (format === 'glb') {
     writeOutput(out, motionToGlb(document.mesh, trajectory, { name: design.name }));

@@ -211,8 +211,7 @@ function packed(fall: SimulationResult, fps: number): PackedTrajectory {
     fps,
     end: fall.end,
   };
-  const note = (fall as { note?: unknown }).note;
-  if (typeof note === 'string' && note !== '') out.note = note;
+  if (fall.note) out.note = fall.note;
   return out;
 }
 
