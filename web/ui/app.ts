@@ -452,6 +452,6 @@ export class App {
 /** Why the fall stopped early, as the editor says it (the core's reason where it gave one). */
 function divergedMessage(trajectory: Snapshot['trajectory']): string {
   const t = trajectory.frameCount > 0 ? (trajectory.frameCount - 1) / trajectory.fps : 0;
-  const why = trajectory.note ?? 'the motion stopped being finite';
-  return `The fall diverged after ${t.toFixed(2)} s: ${why}. Undo the last change or adjust the parameters.`;
+  const why = trajectory.note ?? `diverged after ${t.toFixed(2)} s (the motion is not finite)`;
+  return `The fall ${why}. Undo the last change or adjust the parameters.`;
 }
