@@ -96,3 +96,53 @@ TEST_CASE("gust: the rate is the derivative along the motion; no mean wind: gust
   CHECK(steady.at(3, Vec3(1, 2, 3), Vec3(1, 1, 1)).wind == Vec3(1, 0, 0));
   CHECK(steady.at(3, Vec3(1, 2, 3), Vec3(1, 1, 1)).rate == Vec3::Zero());
 }
+
+TEST_CASE("gust: the grid's Taylor polynomials equal the definition's 16 cosines to rounding") {
+  // The definition of gust.h written out: w and wdot from std::cos / std::sin of every partial.
+  GustParams g;
+  g.seed = 5;
+  g.sigma_h = 0.6;
+  g.sigma_v = 0.2;
+  g.f_lo = 0.1;
+  g.f_hi = 3;
+  g.start = 1.5;
+  const Vec3 mean(1, 0, 0.3);
+  const GustField gust(mean, g);
+  const int partials = GustField::kPartials;
+  double omega[partials], alpha[partials], phase[3][partials], sum = 0;
+  for (int j = 0; j < partials; ++j) {
+    const double f = g.f_lo * std::pow(g.f_hi / g.f_lo, double(j) / (partials - 1));
+    omega[j] = 2 * M_PI * f;
+    alpha[j] = std::pow(f, -1.0 / 3);
+    sum += alpha[j] * alpha[j];
+  }
+  for (double& a : alpha) a *= std::sqrt(2 / sum);
+  SplitMix64 random(g.seed);
+  for (auto& axis : phase)
+    for (double& p : axis) p = 2 * M_PI * random.next_uniform();
+  const double sigma[3] = {g.sigma_h, g.sigma_v, g.sigma_h};
+  const Vec3 advection = mean / mean.squaredNorm();
+
+  SplitMix64 draw(99);
+  double worst_wind = 0, worst_rate = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // Times from -50 s to 150 s, in runs of nearby times as a trajectory makes them.
+    const double t = 200 * draw.next_uniform() - 50;
+    const Vec3 x(4 * draw.next_uniform() - 2, 30 * draw.next_uniform(), draw.next_uniform());
+    const Vec3 v(draw.next_uniform() - 0.5, -1, draw.next_uniform() - 0.5);
+    const double tau = t + g.start - x.dot(advection), dtau = 1 - v.dot(advection);
+    Vec3 wind = mean, rate = Vec3::Zero();
+    for (int a = 0; a < 3; ++a)
+      for (int j = 0; j < partials; ++j) {
+        wind[a] += sigma[a] * alpha[j] * std::cos(omega[j] * tau + phase[a][j]);
+        rate[a] -= sigma[a] * alpha[j] * omega[j] * std::sin(omega[j] * tau + phase[a][j]) * dtau;
+      }
+    const WindSample got = gust.at(t, x, v);
+    // Rounding: the phase omega tau is known to ~ 1e-16 omega |tau| rad.
+    const double scale = 1 + omega[partials - 1] * std::abs(tau);
+    worst_wind = std::max(worst_wind, (got.wind - wind).norm() / scale);
+    worst_rate = std::max(worst_rate, (got.rate - rate).norm() / (omega[partials - 1] * scale));
+  }
+  CHECK(worst_wind < 1e-14);
+  CHECK(worst_rate < 1e-14);
+}

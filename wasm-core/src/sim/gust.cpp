@@ -9,26 +9,7 @@ namespace hedgehog {
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kStillWind = 1e-9;  // m/s: below it the gusts do not travel
-constexpr double kMaxFineAngle = 0.25;  // rad: |omega e| on the grid (see gust.h)
-
-// 1 / (2k)! and 1 / (2k + 1)!, k = 0 ... 6.
-constexpr double kInverseEven[7] = {1.0, 1.0 / 2, 1.0 / 24, 1.0 / 720, 1.0 / 40320,
-                                    1.0 / 3628800, 1.0 / 479001600};
-constexpr double kInverseOdd[7] = {1.0, 1.0 / 6, 1.0 / 120, 1.0 / 5040, 1.0 / 362880,
-                                   1.0 / 39916800, 1.0 / 6227020800};
-
-// cos x and sin x for |x| <= 0.25 by their Taylor series to x^12 and x^13, Horner in x^2:
-// p <- 1 / (2k)! - x^2 p from k = 6 down to 0 (and the same with the odd factorials).
-inline void small_angle_cos_sin(double x, double& c, double& s) {
-  const double x2 = x * x;
-  double pc = kInverseEven[6], ps = kInverseOdd[6];
-  for (int k = 5; k >= 0; --k) {
-    pc = kInverseEven[k] - x2 * pc;
-    ps = kInverseOdd[k] - x2 * ps;
-  }
-  c = pc;
-  s = x * ps;
-}
+constexpr double kMaxFineAngle = 0.25;  // rad: omega_j |tau - tau_k| on the grid (gust.h)
 }  // namespace
 
 std::uint64_t SplitMix64::next_bits() {
@@ -59,6 +40,11 @@ GustField::GustField(const Vec3& mean_wind, const GustParams& gust)
   const double omega_max = *std::max_element(omega_, omega_ + kPartials);
   while (omega_max * grid_ / 2 > kMaxFineAngle) grid_ /= 2;
   inv_grid_ = 1 / grid_;
+  for (int j = 0; j < kPartials; ++j) {
+    const double x = omega_[j] * grid_;  // <= 1/2
+    taylor_[0][j] = 1;
+    for (int n = 1; n <= kOrder; ++n) taylor_[n][j] = taylor_[n - 1][j] * x / n;
+  }
 
   SplitMix64 random(gust.seed);
   for (int a = 0; a < 3; ++a)
@@ -73,10 +59,23 @@ const GustField::GridPoint& GustField::grid_point(long long k) const {
   GridPoint& p = cache_[std::size_t(k) % kCached];
   if (p.ready && p.k == k) return p;
   const double tau = double(k) * grid_;
+  double cos_phase[3][kPartials], sin_phase[3][kPartials];  // alpha_j {cos, sin}(theta + phi)
   for (int j = 0; j < kPartials; ++j) {
-    p.c[j] = std::cos(omega_[j] * tau);
-    p.s[j] = std::sin(omega_[j] * tau);
+    const double c = std::cos(omega_[j] * tau), s = std::sin(omega_[j] * tau);
+    for (int a = 0; a < 3; ++a) {
+      cos_phase[a][j] = c * p_[a][j] - s * q_[a][j];
+      sin_phase[a][j] = s * p_[a][j] + c * q_[a][j];
+    }
   }
+  for (int a = 0; a < 3; ++a)
+    for (int n = 0; n <= kOrder; ++n) {
+      // cos(theta + n pi / 2): cos, -sin, -cos, sin for n mod 4 = 0, 1, 2, 3.
+      const double* phase = (n % 2 == 0) ? cos_phase[a] : sin_phase[a];
+      const double sign = (n % 4 == 0 || n % 4 == 3) ? 1.0 : -1.0;
+      double sum = 0;
+      for (int j = 0; j < kPartials; ++j) sum += taylor_[n][j] * phase[j];
+      p.b[a][n] = sign * sum;
+    }
   p.k = k;
   p.ready = true;
   return p;
@@ -88,24 +87,19 @@ WindSample GustField::at(double t, const Vec3& x, const Vec3& v) const {
   if (!gusty_) return out;
   const double tau = t + start_ - x.dot(advection_);
   const double dtau = 1 - v.dot(advection_);
-  double g[3] = {0, 0, 0}, dg[3] = {0, 0, 0};
   const double index = std::floor(tau * inv_grid_ + 0.5);
-  const double fine = tau - index * grid_;  // |fine| <= grid / 2
+  const double fine = tau * inv_grid_ - index;  // x of gust.h, |x| <= 1/2
   const GridPoint& point = grid_point((long long)index);
-  for (int j = 0; j < kPartials; ++j) {
-    double cf, sf;
-    small_angle_cos_sin(omega_[j] * fine, cf, sf);
-    const double c = point.c[j] * cf - point.s[j] * sf;  // cos(omega_j tau)
-    const double s = point.s[j] * cf + point.c[j] * sf;  // sin(omega_j tau)
-    const double wc = omega_[j] * c, ws = omega_[j] * s;
-    for (int a = 0; a < 3; ++a) {
-      g[a] += c * p_[a][j] - s * q_[a][j];
-      dg[a] -= ws * p_[a][j] + wc * q_[a][j];
+  for (int a = 0; a < 3; ++a) {
+    // Horner for the polynomial and its derivative in x together.
+    const double* b = point.b[a];
+    double g = b[kOrder], dg = 0;
+    for (int n = kOrder - 1; n >= 0; --n) {
+      dg = dg * fine + g;
+      g = g * fine + b[n];
     }
-  }
-  for (int k = 0; k < 3; ++k) {
-    out.wind[k] += sigma_[k] * g[k];
-    out.rate[k] = sigma_[k] * dg[k] * dtau;
+    out.wind[a] += sigma_[a] * g;
+    out.rate[a] = sigma_[a] * (dg * inv_grid_) * dtau;
   }
   return out;
 }

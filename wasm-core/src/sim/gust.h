@@ -10,18 +10,23 @@
 // wind's rate the added mass feels is exactly
 //   wdot = (s_h g_x'(tau), s_v g_y'(tau), s_h g_z'(tau)) d tau / dt,
 //   g_a'(tau) = -sum_j 2 pi f_j alpha_j sin(2 pi f_j tau + phi_a,j).
-// Evaluation: the three axes share f_j and tau, so one sin/cos pair per partial,
-//   cos(theta_j + phi) = cos theta_j cos phi - sin theta_j sin phi (cos phi, sin phi stored).
-// And theta_j = omega_j tau (omega_j = 2 pi f_j) by angle addition from a grid of times
-// tau = k D + e, |e| <= D / 2, D = 2^-n s the largest with omega_max D / 2 <= 0.25:
-//   cos(omega k D + omega e) = cos(omega k D) cos(omega e) - sin(omega k D) sin(omega e),
-// where the grid point's 16 (cos, sin) pairs come from std::cos / std::sin once per grid
-// point (kept in a small cache: a trajectory's tau moves by ~ h per step) and those of
-// |omega e| <= 0.25 from their Taylor series to x^12 and x^13 (remainder < 1e-19). Same
-// values to rounding as 16 calls of std::cos and std::sin per evaluation, at a fifth of the
-// cost. With c_j, s_j = cos, sin(omega_j tau) and the per-axis constants
-//   P_a,j = alpha_j cos phi_a,j, Q_a,j = alpha_j sin phi_a,j:
-//   g_a = sum_j c_j P_a,j - s_j Q_a,j,   g_a' = -sum_j omega_j (s_j P_a,j + c_j Q_a,j).
+// Evaluation: around the nearest point tau_k = k D of a grid of times (D = 2^-n s, the largest
+// with omega_max D / 2 <= 1/4), each axis is its Taylor polynomial in x = (tau - tau_k) / D,
+// |x| <= 1/2, whose coefficients are computed once per grid point (a small cache keeps them:
+// a trajectory's tau moves by ~ h per step):
+//   g_a(tau_k + x D) = sum_{n=0..kOrder} b_a,n x^n,
+//   b_a,n = sum_j ((omega_j D)^n / n!) alpha_j cos(omega_j tau_k + phi_a,j + n pi / 2),
+// and cos(theta + n pi / 2) = cos theta, -sin theta, -cos theta, sin theta for n mod 4 =
+// 0, 1, 2, 3. With c_j, s_j = cos, sin(omega_j tau_k) (std::cos / std::sin once per grid
+// point) and the per-axis constants P_a,j = alpha_j cos phi_a,j, Q_a,j = alpha_j sin phi_a,j:
+//   alpha_j cos(omega_j tau_k + phi_a,j) = c_j P_a,j - s_j Q_a,j,
+//   alpha_j sin(omega_j tau_k + phi_a,j) = s_j P_a,j + c_j Q_a,j.
+// The derivative is the polynomial's: g_a'(tau) = (1 / D) sum_n n b_a,n x^(n-1), both by one
+// Horner pass. Since omega_j D |x| <= 1/4 the remainders are below
+// sum_j alpha_j 4^-(kOrder+1) / (kOrder+1)! ~ 1e-20 (value) and omega_max times 4^-kOrder /
+// kOrder! ~ 1e-18 omega_max (rate), and the rounding is that of the direct sum (its terms are
+// bounded by sum_j alpha_j e^(1/4)): the same values to rounding as 16 calls of std::cos
+// and std::sin per evaluation, for 2 (kOrder + 1) multiply-adds per axis.
 #pragma once
 
 #include <cstdint>
@@ -76,12 +81,14 @@ class GustField {
   double amplitude_[kPartials] = {};  // alpha_j
   double p_[3][kPartials] = {}, q_[3][kPartials] = {};  // alpha_j cos phi, alpha_j sin phi
   double grid_ = 1, inv_grid_ = 1;  // D and 1 / D, s
+  static constexpr int kOrder = 14;  // degree of the Taylor polynomials in x
+  double taylor_[kOrder + 1][kPartials] = {};  // (omega_j D)^n / n!
 
-  // cos and sin of omega_j k D at one grid point k.
+  // The Taylor coefficients b_a,n of the three axes at one grid point k.
   struct GridPoint {
     long long k = -1;
     bool ready = false;
-    double c[kPartials], s[kPartials];
+    double b[3][kOrder + 1];
   };
   static constexpr int kCached = 4;  // grid points kept, direct-mapped by k mod kCached
   mutable GridPoint cache_[kCached];
