@@ -1,6 +1,7 @@
-// Every shipped preset: a valid design built with the smooth prior whose fast simulation
-// matches the definition integrated with a 1e-5 s step, and a sphere with isotropic drag whose
-// terminal speed is a real ball's.
+// Every shipped preset: a valid design built with the smooth prior, carrying the added mass
+// and rotational lift estimated from its mesh (as an imported mesh does), whose fast
+// simulation matches the definition integrated with a 1e-5 s step, and a sphere with
+// isotropic drag whose terminal speed is a real ball's.
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import type { HedgehogCore } from '../../web/core/core.js';
@@ -9,7 +10,9 @@ import type { Design } from '../../web/design/types.js';
 import { parseDesign } from '../../web/design/validate.js';
 import { publicAssets } from '../../web/cli/io.js';
 import { contactVertices } from '../../web/engine/body-mesh.js';
-import { buildPreset, PRESET_NAMES } from '../../web/engine/preset-library.js';
+import { importMeshFile } from '../../web/engine/mesh-import.js';
+import { presetBody } from '../../web/engine/preset.js';
+import { buildPreset, loadPresetSources, PRESET_NAMES } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
 
 let core: HedgehogCore;
@@ -81,6 +84,79 @@ function randomDirections(n: number, seed: number): Float64Array {
 describe.each(PRESET_NAMES)('preset %s fit', (name) => {
   it('is built with the smooth prior and says so in its design', () => {
     expect(presets.get(name)!.fit.prior).toBe('smooth');
+  });
+});
+
+/** A scale of a preset file (one factor or per axis) as three factors. */
+const perAxis = (given: number | number[] | undefined, absent: number): number[] =>
+  given === undefined
+    ? [absent, absent, absent]
+    : typeof given === 'number'
+      ? [given, given, given]
+      : given;
+
+describe.each(PRESET_NAMES)('preset %s defaults from the mesh', (name) => {
+  it('writes the equivalent-ellipsoid added mass and the scaled strip c_R into its design', async () => {
+    const { spec, mesh } = await loadPresetSources(publicAssets, name);
+    const design = presets.get(name)!;
+    const body = presetBody(core, spec, mesh).mesh;
+    const kind = spec.material.kind;
+    // Exactly the core's estimates of the body-frame mesh, in the air the design falls through.
+    expect(design.body.addedMass).toEqual(core.addedMass(body, kind, design.air.density));
+    const scale = perAxis(spec.rotationalLiftScale, kind === 'thin' ? 1 : 0);
+    const strip = core.rotationalLift(body);
+    expect(design.air.rotationalLift).toEqual(strip.map((c, i) => c * scale[i]));
+    // The added mass is there: A along the plate's normal (body y) or, for the ball, half
+    // the displaced air's mass on every axis.
+    const a = design.body.addedMass.translational;
+    expect(a[1][1]).toBeGreaterThan(0);
+    if (name === 'sphere') {
+      expect(spec.rotationalLiftScale ?? 0).toBe(0);
+      expect(design.air.rotationalLift).toEqual([0, 0, 0]);
+    }
+  });
+});
+
+describe('imported meshes', () => {
+  it('get the same defaults: a thin shell the strip c_R, a closed solid none, both the added mass', async () => {
+    const cells = 4;
+    const vertices: string[] = [];
+    const faces: string[] = [];
+    for (let j = 0; j <= cells; j++) {
+      for (let i = 0; i <= cells; i++)
+        vertices.push(`v ${(i / cells - 0.5) * 0.08} 0 ${(j / cells - 0.5) * 0.04}`);
+    }
+    for (let j = 0; j < cells; j++) {
+      for (let i = 0; i < cells; i++) {
+        const v = j * (cells + 1) + i + 1;
+        faces.push(`f ${v} ${v + 1} ${v + cells + 2}`, `f ${v} ${v + cells + 2} ${v + cells + 1}`);
+      }
+    }
+    const obj = new TextEncoder().encode([...vertices, ...faces].join('\n') + '\n');
+    const thin = importMeshFile(core, 'plate.obj', obj);
+    const stripped = core.rotationalLift(thin.mesh);
+    expect(thin.design.air.rotationalLift).toEqual(stripped);
+    // An 8 x 4 cm rectangle, normal y: c_R = pi (0.08 * 0.04^2, 0, 0.04 * 0.08^2) m^3.
+    const [cx, cy, cz] = thin.design.air.rotationalLift;
+    expect(Math.abs(cx / (Math.PI * 0.08 * 0.04 ** 2) - 1)).toBeLessThan(1e-9);
+    expect(Math.abs(cz / (Math.PI * 0.04 * 0.08 ** 2) - 1)).toBeLessThan(1e-9);
+    expect(cy).toBe(0);
+    expect(thin.design.body.addedMass).toEqual(
+      core.addedMass(thin.mesh, 'thin', thin.design.air.density),
+    );
+    expect(thin.design.body.addedMass.translational[1][1]).toBeGreaterThan(0);
+
+    // The foam ball's closed mesh imports as a solid: the ellipsoid's A (a sphere: half the
+    // displaced air's mass on each axis), no rotational lift.
+    const ball = new TextEncoder().encode(await publicAssets.readText('meshes/sphere.obj'));
+    const solid = importMeshFile(core, 'ball.obj', ball);
+    expect(solid.notes.some((n) => n.includes('closed solid'))).toBe(true);
+    expect(solid.design.air.rotationalLift).toEqual([0, 0, 0]);
+    expect(solid.design.body.addedMass).toEqual(
+      core.addedMass(solid.mesh, 'solid', solid.design.air.density),
+    );
+    const a = solid.design.body.addedMass.translational;
+    expect(Math.abs(a[0][0] - a[1][1]) / a[0][0]).toBeLessThan(0.01);
   });
 });
 

@@ -343,6 +343,9 @@ export function importDesign(
     mesh: read.fileName,
     material: solid ? { kind: 'solid', density } : { kind: 'thin', arealDensity },
     rotationalDragScale: 1,
+    // The strip estimate of c_R for a thin shell, none for a solid (model.md); the added mass
+    // comes from the equivalent ellipsoid either way (presetDesign).
+    rotationalLiftScale: solid ? 0 : 1,
     smoothing: null,
     initial: {
       position: [0, Math.max(2, 3 * size), 0],

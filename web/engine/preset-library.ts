@@ -6,7 +6,7 @@ import type { HedgehogCore, TriangleMesh } from '../core/core.js';
 import { InputError } from '../design/errors.js';
 import type { Design } from '../design/types.js';
 import { parseObj } from './obj-mesh.js';
-import { presetDesign } from './preset.js';
+import { PRESET_CODE_VERSION, presetDesign } from './preset.js';
 import type { PresetSpec } from './preset.js';
 import { fittedPresetPath, presetSourceHash, readFittedPreset } from './preset-fitted.js';
 
@@ -54,12 +54,16 @@ export interface LoadedPreset {
   precomputed: boolean;
 }
 
-/** The preset's inputs and the hash that names them (preset-fitted.ts). */
+/**
+ * The preset's inputs and the hash that names them (preset-fitted.ts): the preset file, the
+ * mesh and the version of the code that turns them into a design (PRESET_CODE_VERSION).
+ */
 export async function loadPresetSources(source: AssetSource, name: string) {
   const specText = await source.readText(`presets/${checkedName(name)}.json`);
   const spec = JSON.parse(specText) as PresetSpec;
   const meshText = await source.readText(spec.mesh);
-  return { spec, mesh: parseObj(meshText), hash: presetSourceHash(specText, meshText) };
+  const hash = presetSourceHash(`preset-code ${PRESET_CODE_VERSION}\n${specText}`, meshText);
+  return { spec, mesh: parseObj(meshText), hash };
 }
 
 /** A preset's design: the precomputed one where it matches its inputs, else computed. */

@@ -1,7 +1,9 @@
 // A preset file (public/presets/NAME.json) and its mesh turned into a design: mass and
 // inertia from the geometry (plus any point masses), the mesh centred on the centre of mass,
 // both fields sampled by the per-face model (scaled for bluff solids) and fitted from A = 0
-// with the preset's prior (model.md, "Presets from geometry", "A smoother fit").
+// with the preset's prior (model.md, "Presets from geometry", "A smoother fit"), and the
+// added mass (equivalent ellipsoid) and rotational lift (strip integral) estimated from the
+// mesh and written into the design (model.md "Beyond OmniAD"; docs/physics.md).
 import type { HedgehogCore, TriangleMesh } from '../core/core.js';
 import { DEFAULTS } from '../design/defaults.js';
 import type { Design, Vec3 } from '../design/types.js';
@@ -17,6 +19,12 @@ export interface PresetSpec {
   pointMasses?: { mass: number; position: Vec3 }[];
   /** Multiplies the mesh's c_rot: one factor for all axes, or [sx, sy, sz] per body axis. */
   rotationalDragScale?: number | Vec3;
+  /**
+   * Multiplies the mesh's strip estimate of c_R (core.rotationalLift): one factor or per body
+   * axis. Default 1 for thin shapes, 0 for solids (model.md: "Solids: 0 unless the preset
+   * says otherwise").
+   */
+  rotationalLiftScale?: number | Vec3;
   smoothing?: { strength: number; passes: number } | null;
   /** Bluff solids: both sampled loads scaled to this mean drag coefficient (bluff-body.ts). */
   bluffBody?: { dragCoefficient: number } | null;
@@ -31,6 +39,18 @@ export interface PresetSpec {
   air?: Partial<Design['air']>;
   body?: Partial<Design['body']>;
   notes?: string;
+}
+
+/**
+ * The version of what presetDesign computes from a preset file and its mesh. It is part of the
+ * hash that names a precomputed design's inputs (preset-library.ts), so that a design built by
+ * older code is ignored: change it whenever presetDesign's results change.
+ * 2: added mass and rotational lift from the mesh, rotationalLiftScale.
+ */
+export const PRESET_CODE_VERSION = 2;
+
+function perAxis(given: number | Vec3): Vec3 {
+  return typeof given === 'number' ? [given, given, given] : given;
 }
 
 export interface PresetBody {
@@ -105,8 +125,13 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
   };
   const force = fitField(sampled.force);
   const torque = fitField(sampled.torque);
-  const given = spec.rotationalDragScale ?? 1;
-  const scale: Vec3 = typeof given === 'number' ? [given, given, given] : given;
+  const scale = perAxis(spec.rotationalDragScale ?? 1);
+  const kind = spec.material.kind;
+  // The air's density the design will have (a preset may set it): both estimates scale with it.
+  const airDensity = spec.air?.density ?? DEFAULTS.air.density;
+  const addedMass = core.addedMass(body.mesh, kind, airDensity);
+  const liftScale = perAxis(spec.rotationalLiftScale ?? (kind === 'thin' ? 1 : 0));
+  const lift = core.rotationalLift(body.mesh).map((c, i) => c * liftScale[i]) as Vec3;
   // Through the validator: the preset file's numbers are checked and normalised (a unit
   // quaternion), so the design reads back exactly as it is written.
   return parseDesign({
@@ -120,12 +145,14 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
       mass: body.mass,
       inertia: body.inertia,
       mesh: `preset:${spec.name}`,
+      addedMass,
       ...structuredClone(spec.body ?? {}),
     },
     air: {
       density: DEFAULTS.air.density,
       wind: [...DEFAULTS.air.wind] as Vec3,
       rotationalDrag: sampled.rotationalDrag.map((c, i) => c * scale[i]) as Vec3,
+      rotationalLift: lift,
       ...structuredClone(spec.air ?? {}),
     },
     gravity: [...DEFAULTS.gravity] as Vec3,
