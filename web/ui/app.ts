@@ -138,9 +138,10 @@ export class App {
     requestAnimationFrame((t) => this.animate(t));
   }
 
-  async loadPreset(name: string): Promise<void> {
+  /** Opens preset `name`; `requested`: its request to the worker, if already sent. */
+  async loadPreset(name: string, requested?: Promise<Loaded>): Promise<void> {
     try {
-      const loaded = await this.client.loadPreset(name);
+      const loaded = await (requested ?? this.client.loadPreset(name));
       this.open(loaded);
       this.playback.time = 0;
       this.playback.playing = true;
@@ -437,7 +438,9 @@ export class App {
     const seconds = this.lastFrameTime ? Math.min(0.1, (time - this.lastFrameTime) / 1000) : 0;
     this.lastFrameTime = time;
     this.playback.advance(seconds);
-    const drawn = this.stage.render();
+    // Nothing to show before the first design (the loading message covers the views): the
+    // first draw waits for it rather than drawing empty views on the startup's critical path.
+    const drawn = this.snapshot ? this.stage.render() : new Set<View>();
     if (this.startupMs === null && this.snapshot) {
       for (const view of drawn) this.startupDrawn.add(view);
       if (this.startupDrawn.size === 3) {

@@ -1,87 +1,17 @@
-// The editor's entry point: starts the core worker, builds the shell and opens, in this
-// order: the design of a share link (#d=…), the preset named in the URL (?preset=NAME), the
-// autosaved design, or the leaf. A bad link opens the leaf with a message.
-import { isPresetName } from '../engine/preset-library.js';
+// The editor's entry point, kept small: it starts the core worker first, then loads the
+// editor's code (three.js and the views, most of the page) while the worker boots. A worker
+// starts only when the page's main thread gives it turns, so starting it after parsing and
+// running the whole editor would hold the core back by as long.
 import { CoreClient } from '../worker/client.js';
-import { App } from './app.js';
-import { describeError } from './messages.js';
-import { ShareActions } from './share-actions.js';
-import { installTestHook } from './test-hook.js';
-import type { TestHook } from './test-hook.js';
-import { linkFromFragment } from '../share/link.js';
 
-/** Longest wait for the worker's script to arrive before the views are built, ms. */
-const WORKER_FETCH_WAIT_MS = 250;
-
-/**
- * Resolves once the browser has fetched the worker's script (its resource timing entry, which
- * the page records), or after `limitMs`. A worker starts only when the page's main thread
- * gives it turns: building the views first (the WebGL context alone blocks for 0.2-0.8 s in
- * software) would hold the core's start back by as long.
- */
-function workerScriptFetched(limitMs: number): Promise<void> {
-  return new Promise((resolve) => {
-    const done = () => {
-      observer.disconnect();
-      clearTimeout(timer);
-      resolve();
-    };
-    const observer = new PerformanceObserver((list) => {
-      if (list.getEntries().some((e) => e.name.includes('core-worker'))) done();
-    });
-    const timer = setTimeout(done, limitMs);
-    observer.observe({ type: 'resource', buffered: true });
-  });
-}
-
-// Startup phases are marked (performance.mark 'hedgehog:…') for the benchmark's breakdown:
-// worker-started, views-built, shaders-compiled, core-ready, design-loaded, then first-frame
-// (app.ts).
-async function main(): Promise<void> {
-  // The worker first: it fetches and compiles the core and factors the default fit while the
-  // views are built and their shaders compile, instead of after them.
-  let early: CoreClient | null = CoreClient.start();
-  await workerScriptFetched(WORKER_FETCH_WAIT_MS);
-  performance.mark('hedgehog:worker-started');
-  const app = new App(() => {
-    const client = early ?? CoreClient.start();
-    early = null;
-    return client;
-  });
-  performance.mark('hedgehog:views-built');
-  void app.stage.compile().then(() => performance.mark('hedgehog:shaders-compiled'));
-  // The tests' window on the editor: only in the test build (left out of production).
-  const hook: TestHook | null = __HEDGEHOG_TEST_HOOKS__ ? installTestHook(app) : null;
-  const share = new ShareActions(app);
-  app.onPresetLoaded = (name) => share.presetLoaded(name);
-  const loading = document.getElementById('loading') as HTMLElement;
-  try {
-    await app.client.whenReady();
-    performance.mark('hedgehog:core-ready');
-  } catch (error) {
-    loading.textContent = `The aerodynamics core failed to start: ${describeError(error)}`;
-    return;
-  }
-  const link = linkFromFragment(location.hash);
-  const asked = new URLSearchParams(location.search).get('preset');
-  let opened = false;
-  if (link !== null) {
-    opened = await share.openLink(link);
-    if (!opened) history.replaceState(null, '', location.pathname + location.search);
-  } else if (asked === null) {
-    opened = await share.restoreAutosave();
-  }
-  if (!opened) {
-    const message = app.messages.current;
-    await app.loadPreset(asked !== null && isPresetName(asked) ? asked : 'leaf');
-    // A refused link's message stays in view over the default design.
-    if (message && !app.messages.current) app.messages.error(message);
-  }
-  performance.mark('hedgehog:design-loaded');
-  // Autosave only from here on: a refused link or autosave is not written over yet.
-  app.onSaved = (design, cursor) => share.autosave(design, cursor);
-  loading.hidden = true;
-  if (hook) hook.ready = app.snapshot !== null;
-}
-
-void main();
+const worker = CoreClient.start();
+import('./start-editor.js').then(
+  ({ startEditor }) => {
+    performance.mark('hedgehog:editor-loaded');
+    return startEditor(worker);
+  },
+  (error: unknown) => {
+    const loading = document.getElementById('loading');
+    if (loading) loading.textContent = `The editor failed to load: ${String(error)}`;
+  },
+);

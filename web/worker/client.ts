@@ -152,13 +152,10 @@ export class CoreClient {
         sent: performance.now(),
         type,
       });
-      this.ready.then(
-        () => this.worker.postMessage(request),
-        (error: Error) => {
-          this.pending.delete(id);
-          reject(error);
-        },
-      );
+      // Sent at once: the worker queues requests until its core is ready (and answers each
+      // with the start's error if it failed), so a first request made during startup is
+      // handled as soon as the core has booted, without waiting for the main thread.
+      this.worker.postMessage(request);
     });
   }
 
