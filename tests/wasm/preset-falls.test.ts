@@ -110,7 +110,7 @@ describe('each preset falls as targets.md asks, from its own trajectory', () => 
   it('paper: glides and flutters (lateral_max >= 0.3 m, swings >= 2, descent 0.3-1.2 m/s)', () => {
     const { trajectory, stats } = fall('paper');
     expect(trajectory.end).toBe('ground');
-    // Measured: 0.766 m, 10 swings, 0.349 m/s, flutter.
+    // Measured: 0.807 m, 8 swings, 0.404 m/s, flutter.
     expect(stats.lateral_max).toBeGreaterThanOrEqual(0.3);
     expect(stats.swings).toBeGreaterThanOrEqual(2);
     expect(stats.descent_speed).toBeGreaterThanOrEqual(0.3);
