@@ -39,9 +39,36 @@ FieldTable::FieldTable(int degree, const double* force, const double* torque, in
       inv_step_(rows_ / kPi),
       basis_(degree),
       coeffs_(interleave_fields(degree, force, torque)),
+      trig_(column_trig(rows_, degree)),
       y_(sh_count(degree)),
       table_(rows_ + kStencil - 1),
       cell_ready_(std::size_t(rows_) * columns_, 0) {}
+
+std::shared_ptr<const FieldTable::ColumnTrig> FieldTable::column_trig(int rows, int degree) {
+  // The last grid's table is kept: every FieldTable of a run (and of a scene) has the same.
+  static std::shared_ptr<const ColumnTrig> last;
+  if (last && last->rows == rows && last->degree == degree) return last;
+  auto t = std::make_shared<ColumnTrig>();
+  t->rows = rows;
+  t->degree = degree;
+  t->values.resize(2 * std::size_t(rows) * std::max(degree, 0));
+  const double h = kPi / rows;
+  for (int j = 0; j < rows; ++j) {
+    // cos, sin(m phi) by angle addition from cos, sin(phi).
+    const double c1 = std::cos(j * h), s1 = std::sin(j * h);
+    double cm = 1, sm = 0;
+    double* out = t->values.data() + 2 * std::size_t(j) * degree;
+    for (int m = 1; m <= degree; ++m) {
+      const double cn = cm * c1 - sm * s1;
+      sm = sm * c1 + cm * s1;
+      cm = cn;
+      out[2 * (m - 1)] = cm;
+      out[2 * (m - 1) + 1] = sm;
+    }
+  }
+  last = t;
+  return last;
+}
 
 bool FieldTable::holds(int degree, const double* force, const double* torque) const {
   if (degree != degree_) return false;
@@ -74,35 +101,52 @@ FieldTable::Row& FieldTable::row(int i) {
   }
   const std::size_t width = columns_ + kStencil - 1;
   r.nodes.assign(6 * width, 0.0);
-  r.node_ready.assign(width, 0);
+  r.pair_ready.assign(rows_, 0);
   return r;
 }
 
-void FieldTable::compute_node(Row& r, int col) {
-  const double phi = (col - kBelow) * step_;
-  const double c1 = std::cos(phi), s1 = std::sin(phi);
+void FieldTable::store_node(Row& r, int j, const double f[6]) {
+  // Extended column c = j + kBelow + t columns, t = -1, 0, 1, where it is on the stencil.
+  const int width = columns_ + kStencil - 1;
+  for (int c = j + kBelow - columns_; c < width; c += columns_)
+    if (c >= 0) std::copy(f, f + 6, r.nodes.data() + 6 * std::size_t(c));
+}
+
+void FieldTable::compute_pair(Row& r, int j) {
   const double* g = r.harmonics.data();
-  double f[6];
-  for (int c = 0; c < 6; ++c) f[c] = g[c];
-  double cm = 1, sm = 0;
-  for (int m = 1; m <= degree_; ++m) {
-    const double cn = cm * c1 - sm * s1;
-    sm = sm * c1 + cm * s1;
-    cm = cn;
+  const double* t = trig_->values.data() + 2 * std::size_t(j) * degree_;
+  double even[6], odd[6] = {0, 0, 0, 0, 0, 0};
+  for (int c = 0; c < 6; ++c) even[c] = g[c];
+  const auto add = [&](double* acc, int m) {
+    const double cm = t[2 * (m - 1)], sm = t[2 * (m - 1) + 1];
     const double* gc = g + 6 * (2 * m - 1);
     const double* gs = gc + 6;
-    for (int c = 0; c < 6; ++c) f[c] += cm * gc[c] + sm * gs[c];
+    for (int c = 0; c < 6; ++c) acc[c] += cm * gc[c] + sm * gs[c];
+  };
+  int m = 1;
+  for (; m + 1 <= degree_; m += 2) {
+    add(odd, m);
+    add(even, m + 1);
   }
-  std::copy(f, f + 6, r.nodes.data() + 6 * col);
-  r.node_ready[col] = 1;
-  ++nodes_computed_;
+  if (m <= degree_) add(odd, m);
+  double f[6];
+  for (int c = 0; c < 6; ++c) f[c] = even[c] + odd[c];
+  store_node(r, j, f);
+  for (int c = 0; c < 6; ++c) f[c] = even[c] - odd[c];
+  store_node(r, j + rows_, f);
+  r.pair_ready[j] = 1;
+  nodes_computed_ += 2;
 }
 
 void FieldTable::fill_cell(int i0, int j0) {
   for (int a = 0; a < kStencil; ++a) {
     Row& r = row(i0 - kBelow + a);
-    for (int b = 0; b < kStencil; ++b)
-      if (!r.node_ready[j0 + b]) compute_node(r, j0 + b);
+    for (int b = 0; b < kStencil; ++b) {
+      // Column j0 - kBelow + b, in [-kBelow, columns + kStencil/2), taken mod columns, and
+      // its pair's first column mod rows.
+      const int j = (j0 - kBelow + b + columns_) % columns_ % rows_;
+      if (!r.pair_ready[j]) compute_pair(r, j);
+    }
   }
   cell_ready_[std::size_t(i0) * columns_ + j0] = 1;
 }

@@ -11,15 +11,24 @@
 // A row shares its basis values: with Y_l,m(theta, phi) = Y_l,m(theta, 0) cos(m phi) and
 // Y_l,-m(theta, phi) = Y_l,m(theta, 0) sin(m phi) (m > 0), each row keeps
 //   G_0 = sum_l Y_l,0 A[l,0],  Gc_m = sum_l Y_l,m A[l,m],  Gs_m = sum_l Y_l,m A[l,-m]
-// (basis at phi = 0, all six components), and a node costs 6 (2N + 1) multiply-adds:
-//   f(theta_i, phi_j) = G_0 + sum_{m=1..N} cos(m phi_j) Gc_m + sin(m phi_j) Gs_m.
+// (basis at phi = 0, all six components), so that
+//   f(theta_i, phi_j) = G_0 + sum_{m=1..N} cos(m phi_j) Gc_m + sin(m phi_j) Gs_m,
+// where cos(m phi_j), sin(m phi_j) are shared by every row (one column table for all tables
+// of a grid and degree, ColumnTrig). Nodes come in pairs across the polar axis: since
+// cos(m (phi + pi)) = (-1)^m cos(m phi) (and sin alike), with E the m-even part of the sum
+// (G_0 included) and O the m-odd part,
+//   f(theta_i, phi_j) = E + O,   f(theta_i, phi_j + pi) = E - O,
+// two nodes for 6 (2N) multiply-adds. A node of column j is that of j mod (2 rows): the
+// stencil's columns past 0 and 2 pi are copies, written when the node is computed.
 // Interpolation: for the query's (theta, phi) = ((i0 + t) h, (j0 + s) h), the 4 x 4 nodes
 // i0 - 1 ... i0 + 2, j0 - 1 ... j0 + 2 are weighted by the cubic Lagrange polynomials of
-// those offsets at t and at s. A cell's 16 nodes are computed when a query first falls in
-// it. The error is of order (l h)^4 for a harmonic of degree l; see default_table_rows.
+// those offsets at t and at s. A cell's 16 nodes (and their pairs) are computed when a query
+// first falls in it. The error is of order (l h)^4 for a harmonic of degree l; see
+// default_table_rows.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sim/coefficient_fields.h"
@@ -46,17 +55,25 @@ class FieldTable : public CoefficientFields {
   struct Row {
     std::vector<double> harmonics;  // (2N + 1) x 6: G_0, then Gc_m, Gs_m for m = 1..N
     std::vector<double> nodes;      // (columns + kStencil - 1) x 6, column j at j + kBelow
-    std::vector<std::uint8_t> node_ready;
+    std::vector<std::uint8_t> pair_ready;  // rows: columns j and j + rows are computed
   };
+  // cos(m phi_j), sin(m phi_j) for j in [0, rows), m = 1..N: N (cos, sin) pairs per column.
+  struct ColumnTrig {
+    int rows, degree;
+    std::vector<double> values;
+  };
+  static std::shared_ptr<const ColumnTrig> column_trig(int rows, int degree);
 
   Row& row(int i);  // i in [-kBelow, rows + kStencil/2), the row at theta = i h
   void fill_cell(int i0, int j0);
-  void compute_node(Row& r, int j);
+  void compute_pair(Row& r, int j);  // j in [0, rows): the nodes at phi_j and phi_j + pi
+  void store_node(Row& r, int j, const double f[6]);  // j in [0, columns), and its copies
 
   int degree_, rows_, columns_;
   double step_, inv_step_;
   ShBasis basis_;
   std::vector<double> coeffs_;  // K x 6, as interleave_fields
+  std::shared_ptr<const ColumnTrig> trig_;
   std::vector<double> y_;
   std::vector<Row> table_;      // index i + kBelow
   std::vector<std::uint8_t> cell_ready_;  // rows x columns: the cell's stencil is computed
