@@ -1,10 +1,12 @@
-// A worker thread of `hedgehog scene` (scene-pool.ts): loads the WebAssembly core once, takes
-// the prepared scene as its workerData, and simulates the objects it is sent, one message
-// each (the object's index), replying with the object's frames.
+// A worker thread of `hedgehog scene` (scene-pool.ts): instantiates the WebAssembly module its
+// parent compiled (no compile here), takes the prepared scene from its workerData, and
+// simulates the objects it is sent, one message each (the object's index), replying with the
+// object's frames (their buffer transferred, not copied).
 import { parentPort, workerData } from 'node:worker_threads';
 
 import { CoreError } from '../core/core.js';
 import { loadCore } from '../core/load-node.js';
+import type { WasmModule } from '../core/load-node.js';
 import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { PreparedScene } from '../scene/run.js';
 import { simulateObject } from '../scene/run.js';
@@ -16,8 +18,14 @@ export type SceneWorkerReply =
 
 const port = parentPort;
 if (!port) throw new Error('scene-worker.ts runs as a worker thread');
-const prepared = workerData as PreparedScene;
-const core = await loadCore();
+/** What a scene worker is started with. */
+export interface SceneWorkerData {
+  prepared: PreparedScene;
+  module: WasmModule;
+}
+
+const { prepared, module } = workerData as SceneWorkerData;
+const core = await loadCore(module);
 port.on('message', (index: number) => {
   try {
     const result = simulateObject(core, prepared, index);
