@@ -5,6 +5,7 @@
 import { readFile } from 'node:fs/promises';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../../web/design/trajectory.js';
 import { plate, toBinaryStl } from '../support/mesh-files.js';
 import { launchChromium, openEditor, screenshot, settle } from './harness.js';
 import { observe } from './helpers.js';
@@ -87,7 +88,8 @@ describe('mesh import', () => {
     const fall = await page.evaluate(() => window.__hedgehog!.trajectory());
     expect(fall.frameCount).toBeGreaterThan(10);
     expect(fall.end).not.toBe('diverged');
-    const height = (frame: number) => fall.frames[23 * frame + 2];
+    const height = (frame: number) =>
+      fall.frames[FRAME_STRIDE * frame + FRAME_OFFSETS.position + 1];
     expect(height(fall.frameCount - 1)).toBeLessThan(height(0) - 1);
     const preview = await page.evaluate(() => window.__hedgehog!.pixels('preview'));
     expect(preview.drawn).toBeGreaterThan(0);

@@ -282,17 +282,22 @@ describe('parseDesign refuses, naming the key path', () => {
     ],
     // non-finite numbers
     ['NaN', withValue('lambda', NaN), 'lambda: not a finite number', 'lambda'],
-    ['Infinity', withValue('body.mass', Infinity), 'body.mass: not a finite number', 'body.mass'],
+    [
+      'Infinity',
+      withValue('body.mass', Infinity),
+      'body.mass: not a finite number, must be in [1e-07, 1000] kg',
+      'body.mass',
+    ],
     [
       '-Infinity in a vector',
       withValue('air.wind', [0, -Infinity, 0]),
-      'air.wind[1]: not a finite number',
+      'air.wind[1]: not a finite number, must be of length at most 100 m/s',
       'air.wind[1]',
     ],
     [
       'NaN in the inertia',
       withValue('body.inertia.2', [0, 0, NaN]),
-      'body.inertia[2][2]: not a finite number',
+      'body.inertia[2][2]: not a finite number, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia[2][2]',
     ],
     [
@@ -351,13 +356,13 @@ describe('parseDesign refuses, naming the key path', () => {
     [
       'zero mass',
       withValue('body.mass', 0),
-      'body.mass: 0 is out of range, must be in [1e-7, 1000] kg',
+      'body.mass: 0 is out of range, must be in [1e-07, 1000] kg',
       'body.mass',
     ],
     [
       'negative mass',
       withValue('body.mass', -0.002),
-      'body.mass: -0.002 is out of range, must be in [1e-7, 1000] kg',
+      'body.mass: -0.002 is out of range, must be in [1e-07, 1000] kg',
       'body.mass',
     ],
     [
@@ -367,7 +372,7 @@ describe('parseDesign refuses, naming the key path', () => {
         [0, 1, 0],
         [0, 0, 1],
       ]),
-      'body.inertia: not symmetric',
+      'body.inertia: not symmetric, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia',
     ],
     [
@@ -377,7 +382,7 @@ describe('parseDesign refuses, naming the key path', () => {
         [2, 1, 0],
         [0, 0, 1],
       ]),
-      'body.inertia: not positive definite',
+      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia',
     ],
     [
@@ -387,7 +392,7 @@ describe('parseDesign refuses, naming the key path', () => {
         [0, -1, 0],
         [0, 0, -1],
       ]),
-      'body.inertia: not positive definite',
+      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia',
     ],
     [
@@ -397,7 +402,7 @@ describe('parseDesign refuses, naming the key path', () => {
         [0, 1, 0],
         [0, 0, 0],
       ]),
-      'body.inertia: not positive definite',
+      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia',
     ],
     [
@@ -407,7 +412,7 @@ describe('parseDesign refuses, naming the key path', () => {
         [0, 0, 0],
         [0, 0, 0],
       ]),
-      'body.inertia: not positive definite',
+      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia',
     ],
     // ranges
@@ -429,13 +434,13 @@ describe('parseDesign refuses, naming the key path', () => {
     [
       'negative rotational drag',
       withValue('air.rotationalDrag', [0, -1e-7, 0]),
-      'air.rotationalDrag[1]: -1e-7 is out of range, must be in [0, 1000] m^5',
+      'air.rotationalDrag[1]: -1e-07 is out of range, must be in [0, 1000] m^5',
       'air.rotationalDrag[1]',
     ],
     [
       'zero quaternion',
       withValue('initial.orientation', [0, 0, 0, 0]),
-      'initial.orientation: must not be the zero quaternion',
+      'initial.orientation: [0, 0, 0, 0] is the zero quaternion, must be a unit quaternion',
       'initial.orientation',
     ],
     [
@@ -465,13 +470,13 @@ describe('parseDesign refuses, naming the key path', () => {
     [
       'zero dt',
       withValue('sim.dt', 0),
-      'sim.dt: 0 is out of range, must be in [0.000001, 0.1] s',
+      'sim.dt: 0 is out of range, must be in [1e-06, 0.1] s',
       'sim.dt',
     ],
     [
       'dt above the table (0.1 s)',
       withValue('sim.dt', 0.2),
-      'sim.dt: 0.2 is out of range, must be in [0.000001, 0.1] s',
+      'sim.dt: 0.2 is out of range, must be in [1e-06, 0.1] s',
       'sim.dt',
     ],
     // origin and history

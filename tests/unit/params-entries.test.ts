@@ -73,13 +73,13 @@ describe('a params entry in a design', () => {
       'a zero quaternion',
       { op: 'params', set: { 'initial.orientation': [0, 0, 0, 0] } },
       'history[1].set["initial.orientation"]',
-      'must not be the zero quaternion',
+      'is the zero quaternion, must be a unit quaternion',
     ],
     [
       'a negative mass',
       { op: 'params', set: { 'body.mass': -0.002 } },
       'history[1].set["body.mass"]',
-      '-0.002 is out of range, must be in [1e-7, 1000] kg',
+      '-0.002 is out of range, must be in [1e-07, 1000] kg',
     ],
     [
       'an absurd mass',

@@ -289,7 +289,7 @@ describe('bad scenes', () => {
     input.variation.size = 0.5;
     const { scene } = parseScene(input, files);
     expect(() => checkSceneObjects(scene, ['thin', 'thin'])).toThrow(
-      'variation.size: designs[1] as an object of size 0.5: body.mass: 3.25e-8 is out of range',
+      'variation.size: designs[1] as an object of size 0.5: body.mass: 3.25e-08 is out of range',
     );
     input.variation.size = 0.1;
     expect(() => checkSceneObjects(parseScene(input, files).scene, ['thin', 'thin'])).not.toThrow();

@@ -169,7 +169,7 @@ describe('the simulation layout', () => {
       `body.mass: 1e-300 is out of range, must be ${rangeText(mass)}`,
     );
     expect(refused('body.mass', 1e-300).message).toBe(
-      'body.mass: 1e-300 is out of range, must be in [1e-7, 1000] kg',
+      'body.mass: 1e-300 is out of range, must be in [1e-07, 1000] kg',
     );
     expect(refused('air.density', 1e6).message).toContain('must be in [0, 1500] kg/m^3');
     expect(refused('gravity', [0, -1e4, 0]).message).toContain('of length at most 100 m/s^2');

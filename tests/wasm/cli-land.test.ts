@@ -5,8 +5,7 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { seededRandom } from '../../web/engine/ensemble.js';
-import { perturbedStarts } from '../../web/engine/perturb.js';
+import { perturbedStarts, seededRandom } from '../../web/engine/perturb.js';
 import type { Design } from '../../web/design/types.js';
 import { cliSandbox } from './cli-runner.js';
 

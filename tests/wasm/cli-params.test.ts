@@ -87,12 +87,12 @@ describe('hedgehog edit --op params.json', () => {
     [
       'a zero quaternion',
       '{"op":"params","set":{"initial.orientation":[0,0,0,0]}}',
-      'edit.set["initial.orientation"]: must not be the zero quaternion',
+      'edit.set["initial.orientation"]: [0, 0, 0, 0] is the zero quaternion, must be a unit quaternion',
     ],
     [
       'a negative mass',
       '{"op":"params","set":{"body.mass":-0.002}}',
-      'edit.set["body.mass"]: -0.002 is out of range, must be in [1e-7, 1000] kg',
+      'edit.set["body.mass"]: -0.002 is out of range, must be in [1e-07, 1000] kg',
     ],
     [
       'an absurd density',

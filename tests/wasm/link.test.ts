@@ -8,7 +8,7 @@ import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
 import type { Design, HistoryEntry } from '../../web/design/types.js';
 import { applyEdit } from '../../web/engine/design-document.js';
-import { seededRandom } from '../../web/engine/ensemble.js';
+import { seededRandom } from '../../web/engine/perturb.js';
 import { flat, relativeError } from '../../web/engine/fields.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
 import { decodeLink, encodeLink, linkUrl } from '../../web/share/link.js';

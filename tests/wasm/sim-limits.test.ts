@@ -1,13 +1,24 @@
 // The simulation block's limits seen from TypeScript through the wasm boundary: for every
 // field of the layout table (web/design/sim-layout.ts, the list the TS design validator
 // uses too) values just outside its rule are refused by core.simulate with a CoreError that
-// names the key path and what is allowed; the defaults and values on the boundary run.
+// names the key path and what is allowed; the defaults and values on the boundary run. The
+// same invalid values are refused by the TypeScript validator (a design file, a params
+// entry) with the same key path and the same range text.
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { CoreError, type HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
+import { InputError } from '../../web/design/errors.js';
+import { isTensor } from '../../web/design/layout-values.js';
 import type { LayoutField } from '../../web/design/sim-layout.js';
-import { SIM_FIELDS, SIM_OFFSETS, SIM_PARAM_COUNT } from '../../web/design/sim-layout.js';
+import {
+  rangeText,
+  SIM_FIELDS,
+  SIM_OFFSETS,
+  SIM_PARAM_COUNT,
+} from '../../web/design/sim-layout.js';
+import { parseDesign } from '../../web/design/validate.js';
+import { DesignDocument } from '../../web/engine/design-document.js';
 
 let core: HedgehogCore;
 beforeAll(async () => {
@@ -60,7 +71,9 @@ function badValues(f: LayoutField): { what: string; values: number[] }[] {
       out.push({ what: 'too long', values: [f.max * 0.8, f.max * 0.8, 0] });
       break;
     case 'quaternion':
-      out.push({ what: 'not unit', values: [0, 0, 0, 2] });
+      // A design's quaternion is normalised on reading (only zero is refused there); the
+      // core's block must hold a unit one.
+      out.push({ what: 'zero', values: [0, 0, 0, 0] });
       break;
     case 'spd':
       out.push({ what: 'indefinite', values: diag(1e-6, -1e-6, 1e-6) });
@@ -166,5 +179,80 @@ describe('simulation limits across the wasm boundary (from the layout table)', (
     expect(added.translational[1][1]).toBeLessThan(5.2e-5);
     expect(added.translational[0][1]).toBeCloseTo(0, 15);
     expect(() => core.addedMass(mesh, 'thin', 1e6)).toThrow(/^density: 1000000 is out of range/);
+  });
+});
+
+/** A field's flat values as a design holds them (a number, a vector, or rows of a tensor). */
+function designValue(f: LayoutField, values: number[]): unknown {
+  if (f.length === 1) return values[0];
+  if (isTensor(f)) return [values.slice(0, 3), values.slice(3, 6), values.slice(6, 9)];
+  return values;
+}
+
+/** A design file's content holding only `key` (every other key at its default). */
+function designWith(key: string, value: unknown): Record<string, unknown> {
+  const parts = key.split('.');
+  const out: Record<string, unknown> = {};
+  let at = out;
+  for (const part of parts.slice(0, -1)) at = (at[part] = {}) as Record<string, unknown>;
+  at[parts[parts.length - 1]] = value;
+  return out;
+}
+
+function inputError(work: () => unknown): InputError {
+  try {
+    work();
+  } catch (error) {
+    expect(error).toBeInstanceOf(InputError);
+    return error as InputError;
+  }
+  throw new Error('accepted');
+}
+
+describe('the same invalid values refused from both languages, in the same words', () => {
+  const quote = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+
+  for (const f of SIM_FIELDS) {
+    it(`${f.key}: the core, a design file and a params entry name the key and its range`, () => {
+      const document = DesignDocument.fromDesign(core, parseDesign({}));
+      const range = `must be ${rangeText(f)}`;
+      for (const { what, values } of badValues(f)) {
+        const label = `${f.key} ${what}`;
+        const params = defaults();
+        params.set(values, SIM_OFFSETS[f.key]);
+        const inCore = refusal(params);
+        const value = designValue(f, values);
+        const inFile = inputError(() => parseDesign(designWith(f.key, value)));
+        const inEntry = inputError(() =>
+          document.commit([{ op: 'params', set: { [f.key]: value } }]),
+        );
+        // The key path (the validator may name one component of it) and the range text.
+        expect(inCore, label).toMatch(new RegExp(`^${quote(f.key)}: .*, ${quote(range)}$`));
+        expect(inFile.message, label).toMatch(
+          new RegExp(`^${quote(f.key)}(\\[\\d\\])*: .*, ${quote(range)}$`),
+        );
+        expect(inFile.path, label).toMatch(new RegExp(`^${quote(f.key)}(\\[\\d\\])*$`));
+        expect(inEntry.message, label).toBe(
+          `edit.set["${f.key}"]${inFile.message.slice(f.key.length)}`,
+        );
+      }
+      expect(document.history()).toEqual([]);
+    });
+  }
+
+  it('a value refused by both reads the same in both (the range and the number)', () => {
+    const params = defaults();
+    params[SIM_OFFSETS['body.mass']] = 1e-300;
+    const message = 'body.mass: 1e-300 is out of range, must be in [1e-07, 1000] kg';
+    expect(refusal(params)).toBe(message);
+    expect(inputError(() => parseDesign({ body: { mass: 1e-300 } })).message).toBe(message);
+  });
+
+  it('a quaternion that is not unit: the core refuses it, a design normalises it', () => {
+    const params = defaults();
+    params.set([0, 0, 0, 2], SIM_OFFSETS['initial.orientation']);
+    expect(refusal(params)).toMatch(/^initial\.orientation: .*, must be a unit quaternion$/);
+    const design = parseDesign({ initial: { orientation: [0, 0, 0, 2] } });
+    expect(design.initial.orientation).toEqual([0, 0, 0, 1]);
   });
 });

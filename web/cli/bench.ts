@@ -11,8 +11,8 @@ import { packageRoot } from '../core/load-node.js';
 import { designFields } from '../engine/editing.js';
 import { buildPreset } from '../engine/preset-library.js';
 import { bodyMesh, contactVertices } from '../engine/body-mesh.js';
-import { ensembleStarts } from '../engine/ensemble.js';
-import { simulateRaw, simulationParams } from '../engine/simulation.js';
+import { runEnsemble } from '../engine/ensemble-run.js';
+import { simulateRaw } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
 import { sceneBenchFigures } from './scene-bench.js';
@@ -162,10 +162,15 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     20,
     1,
   );
-  const starts = ensembleStarts(simulationParams(leaf), 32, 1);
-  const ensembleMs = timeEach(freshLeaf, (design) => {
-    for (const params of starts) simulateRaw(core, design, { contactVertices: vertices, params });
-  });
+  // `hedgehog ensemble leaf.json` with its defaults: 32 starts tilted by up to 10°.
+  const ensembleMs = timeEach(freshLeaf, (design) =>
+    runEnsemble(core, design, {
+      count: 32,
+      seed: 1,
+      spread: { tilt: 10, spin: 0, throw: 0 },
+      simulate: { contactVertices: vertices },
+    }),
+  );
 
   const sceneFigures = await sceneBenchFigures(core);
   const steerFigures = await steerBenchFigures(core, publicAssets);

@@ -2,12 +2,11 @@
 // [-o out.json]`: the many-worlds falls of formats.md "New commands" (engine/ensemble-run.ts).
 import type { HedgehogCore } from '../core/core.js';
 import { writeJson } from '../design/json-writer.js';
-import { parseDesignText } from '../design/validate.js';
-import { contactVertices } from '../engine/body-mesh.js';
 import { runEnsemble } from '../engine/ensemble-run.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
 import type { ParsedArgs } from './args.js';
-import { publicAssets, readInput, writeOutput } from './io.js';
+import { readDocument } from './commands.js';
+import { writeOutput } from './io.js';
 
 const USAGE =
   'usage: hedgehog ensemble design.json [--count 32] [--seed 1] [--tilt 10] [--spin 0] ' +
@@ -53,12 +52,12 @@ export async function ensembleCommand(core: HedgehogCore, argv: string[]): Promi
     spin: numberOption(args, '--spin', 0, { min: 0, max: 1000 }),
     throw: numberOption(args, '--throw', 0, { min: 0, max: 100 }),
   };
-  const design = parseDesignText(readInput(path, 'design'));
-  const result = runEnsemble(core, design, {
+  const document = await readDocument(core, path, 'ensemble');
+  const result = runEnsemble(core, document.designAt(), {
     count,
     seed,
     spread,
-    simulate: { contactVertices: await contactVertices(core, publicAssets, design) },
+    simulate: { contactVertices: document.mesh?.vertices },
   });
   writeOutput(stringOption(args, '-o'), writeJson(result) + '\n');
 }

@@ -6,12 +6,11 @@
 import type { HedgehogCore } from '../core/core.js';
 import { writeJson } from '../design/json-writer.js';
 import { designToJson } from '../design/serialize.js';
-import { parseDesignText } from '../design/validate.js';
-import { contactVertices } from '../engine/body-mesh.js';
 import { linkOfDesign } from '../share/restore.js';
 import { followPath } from '../steer/follow.js';
 import { parseTargetPath } from '../steer/path-csv.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
+import { readDocument } from './commands.js';
 import { publicAssets, readInput, writeOutput } from './io.js';
 
 const USAGE = 'usage: hedgehog follow design.json --path target.csv [-o out.json]';
@@ -21,11 +20,11 @@ export async function followCommand(core: HedgehogCore, argv: string[]): Promise
   const [path] = args.positionals;
   const csvPath = stringOption(args, '--path');
   if (!path || args.positionals.length > 1 || !csvPath) throw new UsageError(USAGE);
-  const design = parseDesignText(readInput(path, 'design'));
+  const document = await readDocument(core, path, 'follow');
   const target = parseTargetPath(readInput(csvPath, 'path'), csvPath);
   const started = performance.now();
-  const result = followPath(core, design, target, {
-    contactVertices: await contactVertices(core, publicAssets, design),
+  const result = followPath(core, document.designAt(), target, {
+    contactVertices: document.mesh?.vertices,
   });
   const ms = performance.now() - started;
   const summary = {

@@ -7,14 +7,13 @@
 import type { HedgehogCore } from '../core/core.js';
 import { designToJson } from '../design/serialize.js';
 import { writeJson } from '../design/json-writer.js';
-import { parseDesignText } from '../design/validate.js';
-import { contactVertices } from '../engine/body-mesh.js';
 import { landedDesign, solveLanding, TIME_TOLERANCE } from '../steer/land.js';
 import type { LandResult } from '../steer/land.js';
 import { FREE_QUANTITIES, isFreeQuantity } from '../steer/start-space.js';
 import type { FreeQuantity } from '../steer/start-space.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
-import { publicAssets, readInput, writeOutput } from './io.js';
+import { readDocument } from './commands.js';
+import { writeOutput } from './io.js';
 
 const USAGE =
   'usage: hedgehog land design.json --at X,Z [--time T] [--free tilt,spin,throw,wind-seed] ' +
@@ -77,7 +76,8 @@ export async function landCommand(core: HedgehogCore, argv: string[]): Promise<v
   const tol = tolText === undefined ? 0.02 : finite(tolText, '--tol');
   if (!(tol > 0)) throw new UsageError(`--tol ${tolText}: must be > 0 m`);
   const free = parseFree(stringOption(args, '--free'));
-  const design = parseDesignText(readInput(path, 'design'));
+  const document = await readDocument(core, path, 'land');
+  const design = document.designAt();
 
   const started = performance.now();
   const result = solveLanding(
@@ -87,7 +87,7 @@ export async function landCommand(core: HedgehogCore, argv: string[]): Promise<v
     {
       free,
       tol,
-      contactVertices: await contactVertices(core, publicAssets, design),
+      contactVertices: document.mesh?.vertices,
     },
   );
   const ms = performance.now() - started;

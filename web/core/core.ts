@@ -2,6 +2,7 @@
 // C function and copies the results out (never views of the heap, which can move), so the
 // results are plain arrays that may be transferred to another thread.
 import { SIM_OFFSETS, SIM_PARAM_COUNT } from '../design/sim-layout.js';
+import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { HedgehogWasm, Ptr } from './wasm-module.js';
 
 /** Bad input refused by the core, with the core's own message. */
@@ -21,7 +22,6 @@ export type FitPriorName = keyof typeof FIT_PRIORS;
 
 /** Doubles in hh_simulate's parameter block (HH_SIM_PARAMS of sim_layout.h). */
 export const SIM_PARAMS = SIM_PARAM_COUNT;
-export const FRAME_VALUES = 23;
 export const SIM_ENDS = ['duration', 'ground', 'diverged'] as const;
 export type SimEnd = (typeof SIM_ENDS)[number];
 
@@ -61,7 +61,7 @@ export interface SimulationInput {
 }
 
 export interface SimulationResult {
-  /** frameCount x FRAME_VALUES values, CSV order of formats.md. */
+  /** frameCount x FRAME_STRIDE values (design/trajectory.ts FRAME_OFFSETS), CSV order. */
   frames: Float64Array;
   frameCount: number;
   end: SimEnd;
@@ -173,7 +173,7 @@ export class HedgehogCore {
     const vertices = input.contactVertices ?? new Float64Array(0);
     const [frames, count, end] = this.run(
       [{ data: input.params }, { data: input.force }, { data: input.torque }, { data: vertices }],
-      [maxFrames * FRAME_VALUES, 1, 1],
+      [maxFrames * FRAME_STRIDE, 1, 1],
       ([p, f, t, v], [o, c, e]) =>
         this.wasm._hh_simulate(
           p,
@@ -192,7 +192,7 @@ export class HedgehogCore {
     );
     const frameCount = count[0];
     const result: SimulationResult = {
-      frames: frames.slice(0, frameCount * FRAME_VALUES),
+      frames: frames.slice(0, frameCount * FRAME_STRIDE),
       frameCount,
       end: SIM_ENDS[end[0]] ?? 'diverged',
     };

@@ -6,7 +6,7 @@ import { isPositiveDefinite, isSymmetric, symmetricEigenvalues } from './inertia
 import { INERTIA_PIVOT_TOLERANCE } from './limits.js';
 import { fail, indexPath, isJsonObject, readArray, readNumber, readNumbers } from './readers.js';
 import type { LayoutField } from './sim-layout.js';
-import { rangeText, SIM_FIELDS, SIM_OFFSETS, SIM_PARAM_COUNT } from './sim-layout.js';
+import { numberText, rangeText, SIM_FIELDS, SIM_OFFSETS, SIM_PARAM_COUNT } from './sim-layout.js';
 import type { Design } from './types.js';
 import { normalisedOrNull } from './unit-vectors.js';
 
@@ -18,8 +18,27 @@ export function isTensor(f: LayoutField): boolean {
   return f.check === 'spd' || f.check === 'psd';
 }
 
+/** A refusal that says what the field allows, in the core's words (param_checks.cpp). */
+function refuse(path: string, what: string, f: LayoutField): never {
+  fail(path, `${what}, must be ${rangeText(f)}`);
+}
+
 function outOfRange(path: string, shown: string, f: LayoutField): never {
-  fail(path, `${shown} is out of range, must be ${rangeText(f)}`);
+  refuse(path, `${shown} is out of range`, f);
+}
+
+/** A number of a field: a non-finite one refused with the field's range. */
+function fieldNumber(f: LayoutField, value: unknown, path: string): number {
+  if (typeof value === 'number' && !Number.isFinite(value)) {
+    refuse(path, 'not a finite number', f);
+  }
+  return readNumber(value, path);
+}
+
+/** `length` numbers of a field (readNumbers, each through fieldNumber). */
+function fieldNumbers(f: LayoutField, value: unknown, path: string, length: number): number[] {
+  if (Array.isArray(value)) value.forEach((x, i) => fieldNumber(f, x, indexPath(path, i)));
+  return readNumbers(value, path, length);
 }
 
 function inRange(x: number, f: LayoutField): boolean {
@@ -28,7 +47,7 @@ function inRange(x: number, f: LayoutField): boolean {
 
 /** `[1, 2, 3]` as a message shows a vector. */
 function shownVector(v: readonly number[]): string {
-  return `[${v.join(', ')}]`;
+  return `[${v.map(numberText).join(', ')}]`;
 }
 
 /**
@@ -39,28 +58,30 @@ function shownVector(v: readonly number[]): string {
 export function readLayoutValue(f: LayoutField, value: unknown, path: string): LayoutValue {
   if (isTensor(f)) return readTensor(f, value, path);
   if (f.length === 1) {
-    const x = readNumber(value, path);
+    const x = fieldNumber(f, value, path);
     if (f.check === 'integer' && !Number.isInteger(x)) {
-      fail(path, `${x} is not an integer, must be ${rangeText(f)}`);
+      refuse(path, `${numberText(x)} is not an integer`, f);
     }
-    if (!inRange(x, f)) outOfRange(path, String(x), f);
+    if (!inRange(x, f)) outOfRange(path, numberText(x), f);
     return x;
   }
-  const v = readNumbers(value, path, f.length);
+  const v = fieldNumbers(f, value, path, f.length);
   switch (f.check) {
     case 'vector':
       v.forEach((x, i) => {
-        if (!inRange(x, f)) outOfRange(indexPath(path, i), String(x), f);
+        if (!inRange(x, f)) outOfRange(indexPath(path, i), numberText(x), f);
       });
       return v;
     case 'norm': {
       const length = Math.hypot(...v);
-      if (!inRange(length, f)) outOfRange(path, `${shownVector(v)} (length ${length})`, f);
+      if (!inRange(length, f)) {
+        outOfRange(path, `${shownVector(v)} (length ${numberText(length)})`, f);
+      }
       return v;
     }
     case 'quaternion': {
       const q = normalisedOrNull(v);
-      if (q === null) fail(path, 'must not be the zero quaternion');
+      if (q === null) refuse(path, `${shownVector(v)} is the zero quaternion`, f);
       return q;
     }
     case 'band': {
@@ -77,18 +98,18 @@ export function readLayoutValue(f: LayoutField, value: unknown, path: string): L
 function readTensor(f: LayoutField, value: unknown, path: string): number[][] {
   const rows = readArray(value, path);
   if (rows.length !== 3) fail(path, `expected 3 rows, got ${rows.length}`);
-  const m = rows.map((row, i) => readNumbers(row, indexPath(path, i), 3));
-  if (!isSymmetric(m)) fail(path, 'not symmetric');
+  const m = rows.map((row, i) => fieldNumbers(f, row, indexPath(path, i), 3));
+  if (!isSymmetric(m)) refuse(path, 'not symmetric', f);
   const eig = symmetricEigenvalues(m);
   const largest = Math.max(Math.abs(eig[0]), Math.abs(eig[2]));
   if (f.check === 'spd') {
-    if (!isPositiveDefinite(m)) fail(path, 'not positive definite');
+    if (!isPositiveDefinite(m)) refuse(path, 'not positive definite', f);
   } else if (eig[0] < -INERTIA_PIVOT_TOLERANCE * largest) {
-    fail(path, `not positive semi-definite (principal value ${eig[0]})`);
+    refuse(path, `not positive semi-definite (principal value ${numberText(eig[0])})`, f);
   }
   for (const x of eig) {
     const clamped = f.check === 'psd' ? Math.max(0, x) : x;
-    if (!inRange(clamped, f)) outOfRange(path, `principal value ${x}`, f);
+    if (!inRange(clamped, f)) outOfRange(path, `principal value ${numberText(x)}`, f);
   }
   return m;
 }

@@ -98,25 +98,84 @@ export function layoutField(key: string): LayoutField | undefined {
   return SIM_FIELDS.find((f) => f.key === key);
 }
 
-/** The range a field allows, as a message says it: "in [1e-07, 1000] kg". */
+/**
+ * A number as the core's messages write it (number_text of param_checks.cpp): the shortest
+ * `%.Pg` that reads back as the same double ("1e-07", "0.001", "1.5e-300"), whole numbers
+ * below 1e15 in full ("1000", "4294967295"); "nan", "inf", "-inf" as C prints them.
+ */
+export function numberText(x: number): string {
+  if (Number.isNaN(x)) return 'nan';
+  if (!Number.isFinite(x)) return x > 0 ? 'inf' : '-inf';
+  const sign = x < 0 || Object.is(x, -0) ? '-' : '';
+  if (x === 0) return `${sign}0`;
+  let rounded = decimalDigits(Math.abs(x), 1);
+  for (
+    let p = 2;
+    p <= 17 && Number(`${sign}0.${rounded.digits}e${rounded.exponent + 1}`) !== x;
+    p++
+  ) {
+    rounded = decimalDigits(Math.abs(x), p);
+  }
+  const { digits, exponent } = rounded;
+  const p = digits.length;
+  // Whole numbers in full where %g would write an exponent: C's "%.*g" with every digit.
+  if (exponent >= p && Math.abs(x) < 1e15) return sign + digits + '0'.repeat(exponent + 1 - p);
+  const trimmed = digits.replace(/0+$/, '');
+  if (exponent < -4 || exponent >= p) {
+    const mantissa = trimmed.length > 1 ? `${trimmed[0]}.${trimmed.slice(1)}` : trimmed;
+    const e = String(Math.abs(exponent)).padStart(2, '0');
+    return `${sign}${mantissa}e${exponent < 0 ? '-' : '+'}${e}`;
+  }
+  if (exponent < 0) return `${sign}0.${'0'.repeat(-exponent - 1)}${trimmed}`;
+  const whole = trimmed.slice(0, exponent + 1).padEnd(exponent + 1, '0');
+  const fraction = trimmed.slice(exponent + 1);
+  return sign + whole + (fraction ? `.${fraction}` : '');
+}
+
+/**
+ * x > 0 to `p` significant digits as printf rounds (the exact value, a tie to even):
+ * x ≈ 0.DIGITS × 10^(exponent + 1).
+ */
+function decimalDigits(x: number, p: number): { digits: string; exponent: number } {
+  // 100 significant digits: exact as far as a tie at digit p + 1 ≤ 18 can show.
+  const [mantissa, e] = x.toExponential(99).split('e');
+  const all = mantissa.replace('.', '');
+  let exponent = Number(e);
+  const next = all[p];
+  const rest = all.slice(p + 1);
+  const tie = next === '5' && /^0*$/.test(rest);
+  const up = next > '5' || (next === '5' && !tie) || (tie && Number(all[p - 1]) % 2 === 1);
+  let digits = all.slice(0, p);
+  if (up) {
+    const carried = (BigInt(digits) + 1n).toString();
+    if (carried.length > p) {
+      exponent += 1;
+      digits = carried.slice(0, p);
+    } else digits = carried;
+  }
+  return { digits, exponent };
+}
+
+/** The range a field allows, as a message says it: "in [1e-07, 1000] kg" (as the core does). */
 export function rangeText(f: LayoutField): string {
   const unit = f.unit ? ` ${f.unit}` : '';
   const open = f.minInclusive ? '[' : '(';
+  const [min, max] = [numberText(f.min), numberText(f.max)];
   switch (f.check) {
     case 'norm':
-      return `of length at most ${f.max}${unit}`;
+      return `of length at most ${max}${unit}`;
     case 'spd':
-      return `symmetric positive definite, principal values in [${f.min}, ${f.max}]${unit}`;
+      return `symmetric positive definite, principal values in [${min}, ${max}]${unit}`;
     case 'psd':
-      return `symmetric positive semi-definite, principal values at most ${f.max}${unit}`;
+      return `symmetric positive semi-definite, principal values at most ${max}${unit}`;
     case 'band':
-      return `0 < low < high <= ${f.max}${unit}`;
+      return `0 < low < high <= ${max}${unit}`;
     case 'integer':
-      return `an integer in [${f.min}, ${f.max}]`;
+      return `an integer in [${min}, ${max}]`;
     case 'quaternion':
       return 'a unit quaternion';
     default:
-      return `in ${open}${f.min}, ${f.max}]${unit}`;
+      return `in ${open}${min}, ${max}]${unit}`;
   }
 }
 

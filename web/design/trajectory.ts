@@ -36,6 +36,18 @@ export interface Trajectory {
 /** Doubles per frame in the core's packed output. */
 export const FRAME_STRIDE = 23;
 
+/** Where each quantity of a frame starts in the packed layout (and the CSV's columns). */
+export const FRAME_OFFSETS = Object.freeze({
+  t: 0,
+  position: 1,
+  orientation: 4,
+  velocity: 8,
+  angularVelocity: 11,
+  windDirection: 14,
+  force: 17,
+  torque: 20,
+} as const);
+
 /** The CSV header: one column per double of the packed layout, in its order. */
 export const TRAJECTORY_CSV_HEADER =
   't,px,py,pz,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz,dx,dy,dz,fx,fy,fz,tx,ty,tz';
@@ -55,15 +67,16 @@ export function framesFromFlat(flat: Float64Array, count: number): Frame[] {
   for (let i = 0; i < count; i++) {
     const o = i * FRAME_STRIDE;
     const v3 = (at: number): Vec3 => [flat[o + at], flat[o + at + 1], flat[o + at + 2]];
+    const q = o + FRAME_OFFSETS.orientation;
     frames[i] = {
-      t: flat[o],
-      position: v3(1),
-      orientation: [flat[o + 4], flat[o + 5], flat[o + 6], flat[o + 7]],
-      velocity: v3(8),
-      angularVelocity: v3(11),
-      windDirection: v3(14),
-      force: v3(17),
-      torque: v3(20),
+      t: flat[o + FRAME_OFFSETS.t],
+      position: v3(FRAME_OFFSETS.position),
+      orientation: [flat[q], flat[q + 1], flat[q + 2], flat[q + 3]],
+      velocity: v3(FRAME_OFFSETS.velocity),
+      angularVelocity: v3(FRAME_OFFSETS.angularVelocity),
+      windDirection: v3(FRAME_OFFSETS.windDirection),
+      force: v3(FRAME_OFFSETS.force),
+      torque: v3(FRAME_OFFSETS.torque),
     };
   }
   return frames;

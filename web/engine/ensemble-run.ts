@@ -32,7 +32,7 @@ export interface EnsembleOptions {
   seed: number;
   spread: StartSpread;
   /** As for simulateDesign (contact vertices, exact path). */
-  simulate?: Omit<SimulateOptions, 'params'>;
+  simulate?: SimulateOptions;
 }
 
 /**

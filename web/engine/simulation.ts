@@ -18,13 +18,11 @@ export interface SimulateOptions {
   contactVertices?: Float64Array;
   /** Evaluate the fields exactly at every stage instead of the fast path. */
   exact?: boolean;
-  /** Override of the packed parameters (the ensemble perturbs starts this way). */
-  params?: Float64Array;
 }
 
 export function simulateRaw(core: HedgehogCore, design: Design, options: SimulateOptions = {}) {
   return core.simulate({
-    params: options.params ?? simulationParams(design),
+    params: simulationParams(design),
     degree: design.degree,
     force: flat(design.force.coefficients),
     torque: flat(design.torque.coefficients),

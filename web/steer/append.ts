@@ -1,60 +1,45 @@
-// The steering solvers' answers put into a design: entries appended to its history, the
-// design's own keys (the state after its last entry) updated to match. One small place, to be
-// switched to the design document's commit (engine/design-document.ts) once that owns every
-// history change; it does not replay the history, it applies only the new entries.
-import type { FieldState, HedgehogCore } from '../core/core.js';
-import { afterEntry, makeParamsEntry, paramsOf, withParams } from '../design/params.js';
+// The steering solvers' answers put into a design through its one owner
+// (engine/design-document.ts): the entries committed at the end of its history (one undo
+// step where there are several), the design's own keys those of the state after them. The
+// solvers' trial fields are made by the owner's edit (editing.ts applyEntry), so a trial is
+// the fall its entries give once committed.
+import type { HedgehogCore } from '../core/core.js';
+import { makeParamsEntry, paramsOf } from '../design/params.js';
 import type { Design, FieldEdit, ParamsEntry } from '../design/types.js';
-import { designFields, editParams } from '../engine/editing.js';
+import { DesignDocument } from '../engine/design-document.js';
+import { applyEntry } from '../engine/editing.js';
 import type { DesignFields } from '../engine/editing.js';
-import { rows } from '../engine/fields.js';
 
 /** A params entry of `set` made at the design's state (`from` filled); null: changes nothing. */
 export function paramsEntryFor(design: Design, set: Record<string, unknown>): ParamsEntry | null {
   return makeParamsEntry(paramsOf(design), set, 'params');
 }
 
-type Shape = Pick<Design, 'samples' | 'degree' | 'fit'>;
+type Shape = Pick<Design, 'samples' | 'degree' | 'fit' | 'lambda'>;
 
-/** One field edit on `fields`, fitted with its own λ (else `lambda`) and the design's prior. */
-export function applyFieldEdit(
-  core: HedgehogCore,
-  design: Shape,
-  fields: DesignFields,
-  edit: FieldEdit,
-  lambda: number,
-): FieldState {
-  const prior = design.fit.prior;
-  return core.fitter(design.samples, design.degree, edit.lambda ?? lambda, prior).edit({
-    op: edit.op,
-    params: editParams(edit),
-    indices: edit.indices,
-    weights: edit.weights,
-    coefficients: fields[edit.field].coefficients,
-    arrows: fields[edit.field].arrows,
-    originArrows: fields.originArrows[edit.field],
-  });
-}
-
-/** The fields after `edits`, one after the other, from `fields` (not changed). */
+/**
+ * The fields after `edits`, one after the other, from `fields` (not changed), each fitted as
+ * a committed entry at the design's end would be: its own λ, else the design's, and the
+ * design's prior.
+ */
 export function fieldsAfter(
   core: HedgehogCore,
   design: Shape,
   fields: DesignFields,
   edits: readonly FieldEdit[],
-  lambda: number,
 ): DesignFields {
+  const fit = { lambda: design.lambda, prior: design.fit.prior };
   let out = fields;
   for (const edit of edits) {
-    out = { ...out, [edit.field]: applyFieldEdit(core, design, out, edit, lambda) };
+    out = { ...out, [edit.field]: applyEntry(core, design, out, edit, fit) };
   }
   return out;
 }
 
 /**
- * The design with field edits, then at most one params entry, appended: coefficients refitted
- * by the edits (each with the design's λ, written into the entry, and its fit prior),
- * parameters set.
+ * The design with field edits, then at most one params entry, committed at the end of its
+ * history (engine/design-document.ts: each checked, field edits given the λ in effect,
+ * several entries one undo step).
  */
 export function appendEntries(
   core: HedgehogCore,
@@ -62,17 +47,7 @@ export function appendEntries(
   edits: readonly FieldEdit[],
   params: ParamsEntry | null,
 ): Design {
-  const stamped = edits.map((e) => ({ ...structuredClone(e), lambda: e.lambda ?? design.lambda }));
-  const fields = fieldsAfter(core, design, designFields(core, design), stamped, design.lambda);
-  let out: Design = {
-    ...structuredClone(design),
-    force: { ...design.force, coefficients: rows(fields.force.coefficients) },
-    torque: { ...design.torque, coefficients: rows(fields.torque.coefficients) },
-  };
-  out.history = [...out.history, ...stamped];
-  if (params) {
-    out = withParams(out, afterEntry(paramsOf(out), params));
-    out.history.push(structuredClone(params));
-  }
-  return out;
+  const document = DesignDocument.fromDesign(core, design);
+  document.commit(params ? [...edits, params] : edits);
+  return document.designAt();
 }

@@ -4,8 +4,8 @@
 // default, fast path of simulateDesign), so a solution found here is the fall the design
 // file gives.
 import type { HedgehogCore, SimulationResult } from '../core/core.js';
-import { FRAME_VALUES } from '../core/core.js';
 import { SIM_OFFSETS } from '../design/sim-layout.js';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design, InitialState } from '../design/types.js';
 import { packSimulation } from '../design/layout-values.js';
 import { flat } from '../engine/fields.js';
@@ -61,6 +61,7 @@ export class FallRunner {
 /** The ground contact of a fall; null where it ended otherwise (duration, diverged). */
 export function groundHit(result: SimulationResult): GroundHit | null {
   if (result.end !== 'ground' || result.frameCount === 0) return null;
-  const o = (result.frameCount - 1) * FRAME_VALUES;
-  return { x: result.frames[o + 1], z: result.frames[o + 3], t: result.frames[o] };
+  const o = (result.frameCount - 1) * FRAME_STRIDE;
+  const p = o + FRAME_OFFSETS.position;
+  return { x: result.frames[p], z: result.frames[p + 2], t: result.frames[o + FRAME_OFFSETS.t] };
 }

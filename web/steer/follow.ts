@@ -11,14 +11,13 @@
 // it landed after touching the ground) is minimised by damped Gauss–Newton with forward
 // differences over the simulation (least-squares.ts). docs/steering.md has the choices.
 import type { HedgehogCore } from '../core/core.js';
-import { FRAME_VALUES } from '../core/core.js';
 import type { SimulationResult } from '../core/core.js';
 import { SIM_FIELDS } from '../design/sim-layout.js';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design, FieldEdit, InitialState, ParamsEntry, Quat, Vec3 } from '../design/types.js';
 import { normalisedOrNull } from '../design/unit-vectors.js';
-import { designFields } from '../engine/editing.js';
-import type { DesignFields } from '../engine/editing.js';
-import { appendEntries, fieldsAfter, paramsEntryFor } from './append.js';
+import { DesignDocument } from '../engine/design-document.js';
+import { fieldsAfter, paramsEntryFor } from './append.js';
 import { EvaluationBudget } from './budget.js';
 import type { SolveControl } from './budget.js';
 import { FallRunner } from './fall.js';
@@ -69,20 +68,21 @@ export interface FollowResult {
 function positionAt(result: SimulationResult, fps: number, tau: number, out: number[]): void {
   const f = result.frames;
   const last = result.frameCount - 1;
-  const lastT = f[last * FRAME_VALUES];
-  if (tau >= lastT || last === 0) {
-    for (let k = 0; k < 3; k++) out[k] = f[last * FRAME_VALUES + 1 + k];
+  const time = (i: number) => f[i * FRAME_STRIDE + FRAME_OFFSETS.t];
+  const position = (i: number, k: number) => f[i * FRAME_STRIDE + FRAME_OFFSETS.position + k];
+  if (tau >= time(last) || last === 0) {
+    for (let k = 0; k < 3; k++) out[k] = position(last, k);
     return;
   }
   let i = Math.min(last - 1, Math.max(0, Math.floor(tau * fps)));
-  while (i > 0 && f[i * FRAME_VALUES] > tau) i--;
-  while (i < last - 1 && f[(i + 1) * FRAME_VALUES] <= tau) i++;
-  const t0 = f[i * FRAME_VALUES];
-  const t1 = f[(i + 1) * FRAME_VALUES];
+  while (i > 0 && time(i) > tau) i--;
+  while (i < last - 1 && time(i + 1) <= tau) i++;
+  const t0 = time(i);
+  const t1 = time(i + 1);
   const a = t1 > t0 ? (tau - t0) / (t1 - t0) : 0;
   for (let k = 0; k < 3; k++) {
-    const p0 = f[i * FRAME_VALUES + 1 + k];
-    out[k] = p0 + a * (f[(i + 1) * FRAME_VALUES + 1 + k] - p0);
+    const p0 = position(i, k);
+    out[k] = p0 + a * (position(i + 1, k) - p0);
   }
 }
 
@@ -241,7 +241,7 @@ export function followPath(
   budget.spent(rms(pathResidual(fromStart, fps, path, allRows)));
   const winds: number[] = [];
   for (let i = 0; i < fromStart.frameCount; i++) {
-    const o = i * FRAME_VALUES + 14;
+    const o = i * FRAME_STRIDE + FRAME_OFFSETS.windDirection;
     winds.push(fromStart.frames[o], fromStart.frames[o + 1], fromStart.frames[o + 2]);
   }
   const samples = core.samples(design.samples);
@@ -252,9 +252,11 @@ export function followPath(
     options.regionRadius ?? FOLLOW_DEFAULTS.regionRadius,
   );
   const model = new FollowModel(design, regions, start, path.orientation !== null);
-  const baseFields: DesignFields = designFields(core, design);
+  // Trials start from the fields the owner replays, as the committed entries will.
+  const document = DesignDocument.fromDesign(core, design);
+  const baseFields = document.fieldsAt();
   const simulate = (x: ArrayLike<number>) => {
-    const fields = fieldsAfter(core, design, baseFields, model.edits(x), design.lambda);
+    const fields = fieldsAfter(core, design, baseFields, model.edits(x));
     runner.setFields(fields.force.coefficients, fields.torque.coefficients);
     return run(model.initial(x));
   };
@@ -292,7 +294,8 @@ export function followPath(
 
   const edits = model.edits(x);
   const params = paramsEntryFor(design, model.paramsSet(x, needed));
-  const fitted = appendEntries(core, design, edits, params);
+  document.commit(params ? [...edits, params] : edits);
+  const fitted = document.designAt();
   // After: the fitted design's own fall (its keys as written), over every row.
   const check = new FallRunner(core, fitted, options.contactVertices);
   const after = check.run(fitted.initial, { duration: needed });

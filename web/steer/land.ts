@@ -12,7 +12,7 @@
 import type { HedgehogCore } from '../core/core.js';
 import { InputError } from '../design/errors.js';
 import type { Design, InitialState, ParamsEntry } from '../design/types.js';
-import { seededRandom } from '../engine/ensemble.js';
+import { seededRandom } from '../engine/perturb.js';
 import { appendEntries, paramsEntryFor } from './append.js';
 import { EvaluationBudget } from './budget.js';
 import type { SolveControl } from './budget.js';

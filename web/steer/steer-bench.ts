@@ -3,12 +3,12 @@
 // edited leaf (20% less force near its wind direction, thrown at 0.3 m/s) followed from the
 // leaf (5 runs, the median: each is a few thousand milliseconds).
 import type { HedgehogCore } from '../core/core.js';
-import { FRAME_VALUES } from '../core/core.js';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
 import { contactVertices } from '../engine/body-mesh.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { buildPreset } from '../engine/preset-library.js';
-import { appendEntries } from './append.js';
+import { appendEntries, paramsEntryFor } from './append.js';
 import { FallRunner, groundHit } from './fall.js';
 import { regionAround } from './field-regions.js';
 import { followPath } from './follow.js';
@@ -28,8 +28,10 @@ function pathOf(runner: FallRunner, design: Design, seconds: number): TargetPath
   const t = new Float64Array(rows);
   const position = new Float64Array(3 * rows);
   for (let i = 0; i < rows; i++) {
-    t[i] = fall.frames[i * FRAME_VALUES];
-    position.set(fall.frames.subarray(i * FRAME_VALUES + 1, i * FRAME_VALUES + 4), 3 * i);
+    const o = i * FRAME_STRIDE;
+    t[i] = fall.frames[o + FRAME_OFFSETS.t];
+    const p = o + FRAME_OFFSETS.position;
+    position.set(fall.frames.subarray(p, p + 3), 3 * i);
   }
   return { t, position, orientation: null, rows };
 }
@@ -58,9 +60,8 @@ export async function steerBenchFigures(core: HedgehogCore, assets: AssetSource)
     core,
     leaf,
     [{ field: 'force', op: 'scale', indices: brush.indices, weights: brush.weights, factor: 0.8 }],
-    null,
+    paramsEntryFor(leaf, { 'initial.velocity': [0.3, 0, -0.1] }),
   );
-  edited.initial.velocity = [0.3, 0, -0.1];
   const path = pathOf(new FallRunner(core, edited, vertices), edited, 2);
   const followMs: number[] = [];
   let followRms = { before: 0, after: 0, evaluations: 0 };
