@@ -1,6 +1,8 @@
 // Each history entry as the history list says it: a field edit ("scale ×1.50 · force · 12
 // arrows") or a change of parameters in the panel's words and units ("drop height 3 → 5 m").
 import { eulerDegreesFromQuaternion } from './orientation.js';
+import type { TermName, TermValues } from './term-scales.js';
+import { describeTermChange, TERMS } from './term-scales.js';
 import type { FieldEdit, HistoryEntry, ParamsEntry, Quat } from './types.js';
 import { isParamsEntry } from './types.js';
 
@@ -9,6 +11,8 @@ interface ParamLabel {
   unit: string;
   /** Shown value per stored value (1000 for kg shown in g). */
   scale?: number;
+  /** The components' names where not x, y, z. */
+  components?: readonly string[];
 }
 
 /** The words and unit of each parameter key (formats.md), as the parameters panel says them. */
@@ -22,8 +26,8 @@ export const PARAM_LABELS: Readonly<Record<string, ParamLabel>> = {
   'air.rotationalDrag': { label: 'rotational drag', unit: 'm⁵' },
   'air.rotationalLift': { label: 'rotational lift', unit: 'm³' },
   'air.gust.seed': { label: 'gust seed', unit: '' },
-  'air.gust.intensity': { label: 'gust intensity', unit: 'm/s' },
-  'air.gust.band': { label: 'gust band', unit: 'Hz' },
+  'air.gust.intensity': { label: 'gust intensity', unit: 'm/s', components: ['σh', 'σv'] },
+  'air.gust.band': { label: 'gust band', unit: 'Hz', components: ['low', 'high'] },
   gravity: { label: 'gravity', unit: 'm/s²' },
   'initial.position': { label: 'start position', unit: 'm' },
   'initial.orientation': { label: 'tilt', unit: '°' },
@@ -51,7 +55,14 @@ function withUnit(text: string, unit: string): string {
 }
 
 /** "label a → b unit", one component where only one changed, or "label → b" without `from`. */
-function change(label: string, unit: string, from: unknown, to: unknown, scale = 1): string {
+function change(
+  label: string,
+  unit: string,
+  from: unknown,
+  to: unknown,
+  scale = 1,
+  axes: readonly string[] = AXES,
+): string {
   const text = (v: unknown): string => {
     if (typeof v === 'number') return shown(v * scale);
     if (typeof v === 'string') return v;
@@ -65,7 +76,7 @@ function change(label: string, unit: string, from: unknown, to: unknown, scale =
     const changed = to.map((x, i) => x !== from[i]);
     if (changed.filter(Boolean).length === 1) {
       const i = changed.indexOf(true);
-      return withUnit(`${label} ${AXES[i]} ${text(from[i])} → ${text(to[i])}`, unit);
+      return withUnit(`${label} ${axes[i]} ${text(from[i])} → ${text(to[i])}`, unit);
     }
   }
   if (from === undefined) return withUnit(`${label} → ${text(to)}`, unit);
@@ -86,12 +97,26 @@ function describeKey(key: string, from: unknown, to: unknown, ground: number): s
     return change('tilt', '°', euler(from), euler(to));
   }
   const label = PARAM_LABELS[key] ?? { label: key, unit: '' };
-  return change(label.label, label.unit, from, to, label.scale);
+  return change(label.label, label.unit, from, to, label.scale, label.components);
 }
 
-/** A params entry: each key it sets, "; "-joined (the inertia that follows a mass, noted). */
-export function describeParams(entry: ParamsEntry, ground = 0): string {
-  const keys = Object.keys(entry.set);
+/** Each term's estimate (term-scales.ts), so that its changes read as on/off and ×scale. */
+export type TermEstimates = Partial<Record<TermName, TermValues>>;
+
+/**
+ * A params entry: each key it sets, "; "-joined (the inertia that follows a mass, noted; a
+ * term's keys as one change of its on/off or scale where `estimates` gives its estimate).
+ */
+export function describeParams(entry: ParamsEntry, ground = 0, estimates: TermEstimates = {}): string {
+  const terms: string[] = [];
+  const byTerm = new Set<string>();
+  for (const term of Object.values(TERMS)) {
+    const text = describeTermChange(term, entry, estimates[term.name]);
+    if (text === null) continue;
+    terms.push(text);
+    for (const key of term.keys) byTerm.add(key);
+  }
+  const keys = Object.keys(entry.set).filter((key) => !byTerm.has(key));
   const withMass = keys.includes('body.mass') && keys.includes('body.inertia');
   const parts = keys
     .filter((key) => !(withMass && key === 'body.inertia'))
@@ -99,7 +124,7 @@ export function describeParams(entry: ParamsEntry, ground = 0): string {
       const text = describeKey(key, entry.from?.[key], entry.set[key], ground);
       return key === 'body.mass' && withMass ? `${text} (inertia with it)` : text;
     });
-  return parts.join('; ');
+  return [...terms, ...parts].join('; ');
 }
 
 export function describeFieldEdit(entry: FieldEdit): string {
@@ -119,7 +144,10 @@ export function describeFieldEdit(entry: FieldEdit): string {
   }
 }
 
-/** Any history entry in words; `ground` (m) is the ground height the drop height is above. */
-export function describeEntry(entry: HistoryEntry, ground = 0): string {
-  return isParamsEntry(entry) ? describeParams(entry, ground) : describeFieldEdit(entry);
+/**
+ * Any history entry in words; `ground` (m) is the ground height the drop height is above,
+ * `estimates` the terms' estimates along its history (term-scales.ts `termEstimates`).
+ */
+export function describeEntry(entry: HistoryEntry, ground = 0, estimates: TermEstimates = {}): string {
+  return isParamsEntry(entry) ? describeParams(entry, ground, estimates) : describeFieldEdit(entry);
 }

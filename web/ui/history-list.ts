@@ -2,6 +2,7 @@
 // greyed; a click jumps to that state.
 import { describeEntry } from '../design/history-text.js';
 import { stepBoundaries } from '../design/history-steps.js';
+import { termEstimates } from '../design/term-scales.js';
 import { isParamsEntry } from '../design/types.js';
 import type { HistoryView } from '../design/view-model.js';
 
@@ -37,11 +38,13 @@ export class HistoryList {
     item(0, `${presetTitle} (origin)`);
     // One item per undo step: a mirrored stroke's two entries are one line.
     const bounds = stepBoundaries(history.entries);
+    // Added mass, rotational lift and drag read as on/off and ×scale of the origin's values.
+    const estimates = termEstimates(history.entries);
     for (let s = 1; s < bounds.length; s++) {
       const first = history.entries[bounds[s - 1]];
       const rest = history.entries.slice(bounds[s - 1] + 1, bounds[s]);
       const more = rest.reduce((n, e) => n + (isParamsEntry(e) ? 0 : e.indices.length), 0);
-      const text = describeEntry(first, ground);
+      const text = describeEntry(first, ground, estimates);
       item(bounds[s], text + (rest.length ? ` · mirrored (+${more})` : ''));
     }
     this.list.replaceChildren(...items);
