@@ -3,7 +3,6 @@
 import { describe, expect, it } from 'vitest';
 
 import { DEFAULTS, defaultDesign, shCount } from '../../web/design/defaults.js';
-import { InputError } from '../../web/design/errors.js';
 import { MAX_NESTING, MAX_TEXT_LENGTH } from '../../web/design/limits.js';
 import type { Design } from '../../web/design/types.js';
 import {
@@ -12,6 +11,7 @@ import {
   parseEdit,
   parseEditText,
 } from '../../web/design/validate.js';
+import { refusal } from '../support/input-error.js';
 
 type Json = Record<string, unknown>;
 
@@ -40,17 +40,6 @@ function withValue(path: string, value: unknown, input = designInput()): Json {
   if (value === undefined) delete node[last];
   else node[last] = value;
   return input;
-}
-
-/** The InputError `run` throws. */
-function refusal(run: () => unknown): InputError {
-  try {
-    run();
-  } catch (error) {
-    expect(error).toBeInstanceOf(InputError);
-    return error as InputError;
-  }
-  throw new Error('expected an InputError, but the input was accepted');
 }
 
 function expectRefused(input: unknown, message: string, path: string): void {

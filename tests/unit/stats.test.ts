@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { motionStats, REGIME_RULE, SWING_DEAD_BAND, swingsOf } from '../../web/design/stats.js';
 import type { Frame, Trajectory, TrajectoryEnd } from '../../web/design/trajectory.js';
 import type { Quat, Vec3 } from '../../web/design/types.js';
+import { multiplyQuaternions as multiply } from '../../web/design/orientation.js';
 
 interface State {
   position: Vec3;
@@ -45,17 +46,6 @@ function fall(
 function about(axis: Vec3, angle: number): Quat {
   const s = Math.sin(angle / 2);
   return [axis[0] * s, axis[1] * s, axis[2] * s, Math.cos(angle / 2)];
-}
-
-function multiply(a: Quat, b: Quat): Quat {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
 }
 
 const DEG = Math.PI / 180;

@@ -8,7 +8,6 @@ import { beforeAll, describe, expect, it } from 'vitest';
 
 import { CoreError, type HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
-import { InputError } from '../../web/design/errors.js';
 import { isTensor } from '../../web/design/layout-values.js';
 import type { LayoutField } from '../../web/design/sim-layout.js';
 import {
@@ -19,6 +18,7 @@ import {
 } from '../../web/design/sim-layout.js';
 import { parseDesign } from '../../web/design/validate.js';
 import { DesignDocument } from '../../web/engine/design-document.js';
+import { refusal as inputRefusal } from '../support/input-error.js';
 
 let core: HedgehogCore;
 beforeAll(async () => {
@@ -199,16 +199,6 @@ function designWith(key: string, value: unknown): Record<string, unknown> {
   return out;
 }
 
-function inputError(work: () => unknown): InputError {
-  try {
-    work();
-  } catch (error) {
-    expect(error).toBeInstanceOf(InputError);
-    return error as InputError;
-  }
-  throw new Error('accepted');
-}
-
 describe('the same invalid values refused from both languages, in the same words', () => {
   const quote = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 
@@ -222,8 +212,8 @@ describe('the same invalid values refused from both languages, in the same words
         params.set(values, SIM_OFFSETS[f.key]);
         const inCore = refusal(params);
         const value = designValue(f, values);
-        const inFile = inputError(() => parseDesign(designWith(f.key, value)));
-        const inEntry = inputError(() =>
+        const inFile = inputRefusal(() => parseDesign(designWith(f.key, value)));
+        const inEntry = inputRefusal(() =>
           document.commit([{ op: 'params', set: { [f.key]: value } }]),
         );
         // The key path (the validator may name one component of it) and the range text.
@@ -245,7 +235,7 @@ describe('the same invalid values refused from both languages, in the same words
     params[SIM_OFFSETS['body.mass']] = 1e-300;
     const message = 'body.mass: 1e-300 is out of range, must be in [1e-07, 1000] kg';
     expect(refusal(params)).toBe(message);
-    expect(inputError(() => parseDesign({ body: { mass: 1e-300 } })).message).toBe(message);
+    expect(inputRefusal(() => parseDesign({ body: { mass: 1e-300 } })).message).toBe(message);
   });
 
   it('a quaternion that is not unit: the core refuses it, a design normalises it', () => {

@@ -8,6 +8,18 @@ export type Degrees3 = [number, number, number];
 
 const RAD = Math.PI / 180;
 
+/** Hamilton product a ⊗ b of [x, y, z, w] quaternions (b first, then a). */
+export function multiplyQuaternions(a: Quat, b: Quat): Quat {
+  const [ax, ay, az, aw] = a;
+  const [bx, by, bz, bw] = b;
+  return [
+    aw * bx + ax * bw + ay * bz - az * by,
+    aw * by - ax * bz + ay * bw + az * bx,
+    aw * bz + ax * by - ay * bx + az * bw,
+    aw * bw - ax * bx - ay * by - az * bz,
+  ];
+}
+
 /** q = qx(a) · qy(b) · qz(c): rotate about x, then the new y, then the new z. */
 export function quaternionFromEulerDegrees([a, b, c]: Degrees3): Quat {
   const [cx, sx] = [Math.cos((a * RAD) / 2), Math.sin((a * RAD) / 2)];

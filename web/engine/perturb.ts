@@ -6,6 +6,7 @@
 // packed simulation parameters), so it does not depend on their layout. Deterministic for a
 // seed.
 import type { InitialState, Quat, Vec3 } from '../design/types.js';
+import { multiplyQuaternions as multiply } from '../design/orientation.js';
 
 /** A small deterministic generator (mulberry32): uniform in [0, 1), the same for a seed. */
 export function seededRandom(seed: number): () => number {
@@ -26,18 +27,6 @@ export interface StartSpread {
   spin: number;
   /** Largest horizontal throw speed, m/s. */
   throw: number;
-}
-
-/** Hamilton product a ⊗ b of [x, y, z, w] quaternions (b first, then a). */
-function multiply(a: Quat, b: Quat): Quat {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
 }
 
 /**

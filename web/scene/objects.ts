@@ -16,6 +16,7 @@
 //      the disk of radius `throw`), φ = 2π·u₁₃;
 //   u₁₄ size s = 1 + (2u₁₄ − 1)·size.
 import type { Design, InitialState, Quat, Vec3 } from '../design/types.js';
+import { multiplyQuaternions as multiply } from '../design/orientation.js';
 import { EMITTER_DRAWS, emitterPoint } from './emitter.js';
 import { sceneRandom } from './random.js';
 import { scaledBody, scaledDesign } from './scaling.js';
@@ -35,18 +36,6 @@ export interface ObjectDraw {
   /** Scene time of its release, s. */
   release: number;
   initial: InitialState;
-}
-
-/** Hamilton product a ⊗ b of [x, y, z, w] quaternions (b first, then a). */
-export function multiply(a: Quat, b: Quat): Quat {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
 }
 
 const DEG = Math.PI / 180;

@@ -26,7 +26,7 @@ import { regionsAlong } from './field-regions.js';
 import type { BrushRegion } from './field-regions.js';
 import { checkPathStart } from './path-csv.js';
 import type { TargetPath } from './path-csv.js';
-import { multiply } from './start-space.js';
+import { multiplyQuaternions as multiply } from '../design/orientation.js';
 
 export const FOLLOW_DEFAULTS = {
   /** Brush regions of the force field. */

@@ -10,6 +10,7 @@
 // docs/steering.md explains the ranges.
 import { normalisedOrNull } from '../design/unit-vectors.js';
 import type { InitialState, Quat, Vec3 } from '../design/types.js';
+import { multiplyQuaternions as multiply } from '../design/orientation.js';
 
 export const FREE_QUANTITIES = ['tilt', 'spin', 'throw', 'wind-seed'] as const;
 export type FreeQuantity = (typeof FREE_QUANTITIES)[number];
@@ -38,18 +39,6 @@ interface VariableGroup {
   /** Offset of the group's first variable in u. */
   offset: number;
   shapes: Shape[];
-}
-
-/** Hamilton product a ⊗ b of [x, y, z, w] quaternions (b first, then a). */
-export function multiply(a: Quat, b: Quat): Quat {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
 }
 
 /** The rotation by the rotation vector r (radians, world frame). */
