@@ -205,7 +205,7 @@ function decodeOrThrow(input: unknown): LinkContent {
 }
 
 /** Inflates deflate-raw bytes, giving up as soon as the output would pass MAX_PAYLOAD_BYTES. */
-function inflateBounded(bytes: Uint8Array): Uint8Array {
+export function inflateBounded(bytes: Uint8Array): Uint8Array {
   const chunks: Uint8Array[] = [];
   let total = 0;
   let ended = false;

@@ -10,6 +10,7 @@ import { AUTOSAVE_KEY, ShareActions } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
 import type { TestHook } from './test-hook.js';
 import { linkFromFragment } from '../share/link.js';
+import { installSceneMode } from '../scene-mode/install.js';
 
 /** Whether an autosaved design waits to be restored (unreadable storage: none). */
 function hasAutosave(): boolean {
@@ -97,6 +98,7 @@ export async function startEditor(worker: CoreClient): Promise<void> {
   performance.mark('hedgehog:design-loaded');
   // Autosave only from here on: a refused link or autosave is not written over yet.
   app.onSaved = (design, cursor) => share.autosave(design, cursor);
+  installSceneMode(app, share);
   loading.hidden = true;
   if (hook) hook.ready = app.snapshot !== null;
 }

@@ -1,0 +1,165 @@
+// The scene mode as an animator uses it: the current design added with the mouse, the emitter
+// dragged by its centre and corner handles, the count typed, the scene simulated on the
+// scene workers, played instanced (one draw call per design), a body clicked for its stats,
+// and the scene exported as a .glb (one animated node per object, validator clean); a
+// refused value and a corrupt scene link leave the scene as it was, with a message.
+import { copyFile, mkdir, readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { validateBytes } from 'gltf-validator';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchChromium, openEditor, ROOT, screenshot, settle } from './harness.js';
+
+let browser: Browser;
+const url = () => inject('editorUrl');
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+
+afterAll(async () => {
+  await browser?.close();
+});
+
+type SceneState = NonNullable<Window['__hedgehogScene']> extends { state(): infer S } ? S : never;
+
+const state = (page: Page) =>
+  page.evaluate(() => window.__hedgehogScene!.state()) as Promise<SceneState>;
+
+async function simulated(page: Page, objects: number): Promise<void> {
+  await page.waitForFunction(
+    (n) => {
+      const s = window.__hedgehogScene!.state();
+      return !s.running && s.objects === n;
+    },
+    objects,
+    { timeout: 90_000 },
+  );
+  await settle(page);
+}
+
+async function dragFrom(page: Page, from: { x: number; y: number }, dx: number, dy: number) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 12; i++)
+    await page.mouse.move(from.x + (dx * i) / 12, from.y + (dy * i) / 12);
+  await page.mouse.up();
+}
+
+/** The JSON chunk of a .glb. */
+function glbJson(glb: Buffer): {
+  nodes: { mesh?: number; name?: string }[];
+  meshes: unknown[];
+  animations: { channels: unknown[] }[];
+} {
+  const length = glb.readUInt32LE(12);
+  return JSON.parse(glb.subarray(20, 20 + length).toString('utf8'));
+}
+
+describe('scene mode', () => {
+  it('builds, simulates, plays and exports a scene with the mouse', async () => {
+    const { page, errors } = await openEditor(browser, `${url()}?preset=leaf`);
+    await page.click('#scene-toggle');
+    await page.click('#scene-add-current');
+    await simulated(page, 40);
+    let s = await state(page);
+    expect(s.designs).toBe(1);
+    expect(s.drawCalls).toBe(1);
+
+    // The emitter's centre handle dragged over the ground: the centre moves, one undo step.
+    const before = s.emitter as { center: number[]; size: number[] };
+    const centre = await page.evaluate(() => window.__hedgehogScene!.handleScreen('centre'));
+    await dragFrom(page, centre, 90, 40);
+    s = await state(page);
+    const moved = s.emitter as { center: number[]; size: number[] };
+    expect(
+      Math.hypot(moved.center[0] - before.center[0], moved.center[2] - before.center[2]),
+    ).toBeGreaterThan(0.2);
+    expect(moved.center[1]).toBe(before.center[1]);
+    // The corner handle: the box grows.
+    const corner = await page.evaluate(() => window.__hedgehogScene!.handleScreen('size'));
+    await dragFrom(page, corner, 40, 25);
+    s = await state(page);
+    const sized = s.emitter as { center: number[]; size: number[] };
+    expect(sized.size[0] * sized.size[2]).not.toBeCloseTo(moved.size[0] * moved.size[2], 2);
+    expect(sized.center).toEqual(moved.center);
+
+    // A count over the limit is refused with its key path, the scene unchanged.
+    await page.fill('#scene-count', '9000');
+    await page.press('#scene-count', 'Enter');
+    expect(await page.evaluate(() => window.__hedgehog!.message())).toMatch(
+      /count: 9000 objects, more than 5000.*unchanged/,
+    );
+    expect((await state(page)).count).toBe(40);
+    await page.fill('#scene-count', '120');
+    await page.press('#scene-count', 'Enter');
+    await simulated(page, 120);
+
+    // Playing: the playhead moves; every body of the design is one draw call.
+    s = await state(page);
+    expect(s.playing).toBe(true);
+    const t0 = s.time;
+    await page.waitForTimeout(600);
+    expect((await state(page)).time).not.toBe(t0);
+    expect((await state(page)).drawCalls).toBe(1);
+    const pixels = await page.evaluate(() => window.__hedgehog!.pixels('preview'));
+    void pixels;
+
+    // A body clicked: its design and its numbers.
+    await page.evaluate(() => {
+      window.__hedgehogScene!.pause();
+      window.__hedgehogScene!.seek(4);
+    });
+    await settle(page);
+    let clicked = false;
+    for (let i = 0; i < 120 && !clicked; i += 7) {
+      const p = await page.evaluate((i) => window.__hedgehogScene!.objectScreen(i), i);
+      if (!p) continue;
+      await page.mouse.click(p.x, p.y);
+      clicked = (await state(page)).selected !== null;
+    }
+    expect(clicked).toBe(true);
+    expect(await page.textContent('#scene-selection')).toMatch(/descent.*m\/s/);
+    await page.evaluate(() => window.__hedgehogScene!.seek(2.5));
+    await settle(page);
+    const shot = await screenshot(page, 'scene');
+    await mkdir(join(ROOT, 'docs', 'images'), { recursive: true });
+    await copyFile(shot, join(ROOT, 'docs', 'images', 'scene.png'));
+
+    // Undo gives back the count before.
+    await page.click('#scene-undo');
+    expect((await state(page)).count).toBe(40);
+    await page.click('#scene-redo');
+    await simulated(page, 120);
+
+    // Export: one node per object, each animated, one mesh for the design; validator clean.
+    await page.click('#file-menu > summary');
+    const [file] = await Promise.all([
+      page.waitForEvent('download'),
+      page.click('#scene-export-glb'),
+    ]);
+    const glb = await readFile(await file.path());
+    const json = glbJson(glb);
+    const objects = json.nodes.filter((n) => n.mesh !== undefined);
+    expect(objects.length).toBe(120);
+    expect(json.meshes.length).toBe(1);
+    expect(json.animations[0].channels.length).toBe(3 * 120);
+    const report = await validateBytes(new Uint8Array(glb));
+    expect(report.issues.numErrors).toBe(0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('says why a corrupt scene link cannot be opened', async () => {
+    const { page, errors } = await openEditor(
+      browser,
+      `${url()}?preset=leaf#s=h1.AAAA-not-a-scene`,
+    );
+    await page.waitForFunction(() =>
+      /scene link cannot be opened/.test(window.__hedgehog!.message()),
+    );
+    expect((await state(page)).designs).toBe(0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});

@@ -1,0 +1,76 @@
+// The scene mode put into the editor (start-editor.ts calls this once the first design is
+// open), with the tests' window on it in the test build (window.__hedgehogScene).
+import type { App } from '../ui/app.js';
+import type { ShareActions } from '../ui/share-actions.js';
+import { SceneMode } from './scene-mode.js';
+
+export interface SceneTestHook {
+  state(): {
+    active: boolean;
+    designs: number;
+    count: number;
+    emitter: unknown;
+    running: boolean;
+    objects: number;
+    drawCalls: number;
+    playing: boolean;
+    time: number;
+    selected: number | null;
+    undo: boolean;
+    lastRunMs: number;
+  };
+  handleScreen(name: 'centre' | 'size'): { x: number; y: number };
+  objectScreen(i: number): { x: number; y: number } | null;
+  measurePlayFps(frames: number): number;
+  pause(): void;
+  seek(t: number): void;
+  link(): Promise<string>;
+  camera(): { position: number[]; target: number[] };
+}
+
+declare global {
+  interface Window {
+    __hedgehogScene?: SceneTestHook;
+  }
+}
+
+export function installSceneMode(app: App, share: ShareActions): SceneMode {
+  const mode = new SceneMode(app, share);
+  if (__HEDGEHOG_TEST_HOOKS__) {
+    const page = (p: { x: number; y: number } | null) => {
+      if (!p) return null;
+      const r = mode.view.container.getBoundingClientRect();
+      return { x: p.x + r.left, y: p.y + r.top };
+    };
+    window.__hedgehogScene = {
+      state: () => ({
+        active: mode.active,
+        designs: mode.doc.committed.designs.length,
+        count: mode.doc.committed.count,
+        emitter: structuredClone(mode.doc.committed.emitter),
+        running: mode.running,
+        objects: mode.run?.objects.length ?? 0,
+        drawCalls: mode.view.bodyDrawCalls,
+        playing: mode.playback.playing,
+        time: mode.playback.time,
+        selected: mode.selected,
+        undo: mode.doc.canUndo,
+        lastRunMs: mode.lastRunMs,
+      }),
+      handleScreen: (name) => page(mode.view.handleScreen(name))!,
+      objectScreen: (i) => page(mode.view.objectScreen(i)),
+      measurePlayFps: (frames) => mode.measurePlayFps(frames),
+      pause: () => {
+        mode.playback.playing = false;
+      },
+      seek: (t) => mode.playback.seek(t),
+      link: () => mode.linkText(),
+      camera: () => ({
+        position: mode.view.view.camera.position.toArray(),
+        target: mode.view.controls.target.toArray(),
+      }),
+    };
+  }
+  void mode.start();
+  return mode;
+}
