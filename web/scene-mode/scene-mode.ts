@@ -15,9 +15,8 @@ import { PRESET_NAMES } from '../engine/preset-library.js';
 import { Playback } from '../preview/playback.js';
 import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
 import type { SceneRun } from '../scene/run.js';
-import type { Emitter } from '../scene/scene.js';
 import type { SceneFile, SceneFileDesign } from '../scene/scene-document.js';
-import { SceneDocument, sceneFileJson } from '../scene/scene-document.js';
+import { SceneDocument, sceneFileJson, withValue } from '../scene/scene-document.js';
 import { parseScene } from '../scene/validate.js';
 import { originFingerprint } from '../share/link.js';
 import {
@@ -39,41 +38,6 @@ export const SCENE_AUTOSAVE_KEY = 'hedgehog.scene.v1';
 const RESIMULATE_MS = 250;
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
-
-/** The scene file with `value` at key path `path` (designs shared, the rest copied). */
-export function withValue(file: SceneFile, path: string, value: unknown): SceneFile {
-  const { designs, ...rest } = file;
-  const copy = structuredClone(rest) as Record<string, unknown>;
-  const keys = path.split('.');
-  if (keys[0] === 'designs') {
-    const j = Number(keys[1]);
-    const next = designs.map((d, i) => (i === j ? { ...d, [keys[2]]: value } : d));
-    return { ...(copy as Omit<SceneFile, 'designs'>), designs: next };
-  }
-  if (path === 'emitter.shape') {
-    copy.emitter = emitterOfShape(file.emitter, value as Emitter['shape']);
-  } else {
-    let holder = copy;
-    for (const key of keys.slice(0, -1)) holder = holder[key] as Record<string, unknown>;
-    const last = keys[keys.length - 1];
-    if (Array.isArray(holder)) holder[Number(last)] = value;
-    else holder[last] = value;
-  }
-  return { ...(copy as Omit<SceneFile, 'designs'>), designs };
-}
-
-function emitterOfShape(emitter: Emitter, shape: Emitter['shape']): Emitter {
-  const center = [...emitter.center] as Emitter['center'];
-  const extent =
-    emitter.shape === 'box'
-      ? Math.max(emitter.size[0], emitter.size[2]) / 2
-      : emitter.shape === 'disk'
-        ? emitter.radius
-        : 1;
-  if (shape === 'box') return { shape, center, size: [2 * extent, 0.5, 2 * extent] };
-  if (shape === 'disk') return { shape, center, radius: extent, horizontal: true };
-  return { shape: 'point', center };
-}
 
 /** The editable scene file of a checked scene's inline designs. */
 function fileOfParsed(input: unknown): SceneFile {

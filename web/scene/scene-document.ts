@@ -170,6 +170,41 @@ function checkSettings(file: SceneFile): void {
   parseScene({ ...file, designs: [{ design: {} }] });
 }
 
+/** The scene file with `value` at key path `path` (designs shared, the rest copied). */
+export function withValue(file: SceneFile, path: string, value: unknown): SceneFile {
+  const { designs, ...rest } = file;
+  const copy = structuredClone(rest) as Record<string, unknown>;
+  const keys = path.split('.');
+  if (keys[0] === 'designs') {
+    const j = Number(keys[1]);
+    const next = designs.map((d, i) => (i === j ? { ...d, [keys[2]]: value } : d));
+    return { ...(copy as Omit<SceneFile, 'designs'>), designs: next };
+  }
+  if (path === 'emitter.shape') {
+    copy.emitter = emitterOfShape(file.emitter, value as Emitter['shape']);
+  } else {
+    let holder = copy;
+    for (const key of keys.slice(0, -1)) holder = holder[key] as Record<string, unknown>;
+    const last = keys[keys.length - 1];
+    if (Array.isArray(holder)) holder[Number(last)] = value;
+    else holder[last] = value;
+  }
+  return { ...(copy as Omit<SceneFile, 'designs'>), designs };
+}
+
+function emitterOfShape(emitter: Emitter, shape: Emitter['shape']): Emitter {
+  const center = [...emitter.center] as Emitter['center'];
+  const extent =
+    emitter.shape === 'box'
+      ? Math.max(emitter.size[0], emitter.size[2]) / 2
+      : emitter.shape === 'disk'
+        ? emitter.radius
+        : 1;
+  if (shape === 'box') return { shape, center, size: [2 * extent, 0.5, 2 * extent] };
+  if (shape === 'disk') return { shape, center, radius: extent, horizontal: true };
+  return { shape: 'point', center };
+}
+
 /** The scene file's JSON text (formats.md), designs inline with their histories. */
 export function sceneFileJson(file: SceneFile): string {
   return JSON.stringify(file, null, 1) + '\n';
