@@ -40,9 +40,13 @@ export function chromiumPath(): string {
  */
 export async function buildAndServe(): Promise<{ server: PreviewServer; url: string }> {
   const configFile = join(ROOT, 'vite.config.ts');
-  await build({ configFile, mode: 'test', logLevel: 'warn' });
+  // HEDGEHOG_BROWSER_OUT: a build folder of one's own (several people testing in one tree).
+  const outDir = process.env.HEDGEHOG_BROWSER_OUT;
+  const own = outDir ? { build: { outDir, emptyOutDir: true } } : {};
+  await build({ configFile, mode: 'test', logLevel: 'warn', ...own });
   const server = await preview({
     configFile,
+    ...own,
     preview: { host: '127.0.0.1', port: 0, strictPort: false },
   });
   const address = server.httpServer.address();

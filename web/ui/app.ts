@@ -68,6 +68,8 @@ export class App {
   /** The design's body geometry, one copy for the three views. */
   private readonly body = new SharedBody();
   private measured = 0;
+  /** Called with every snapshot shown (the explore views: web/explore). */
+  readonly snapshotListeners: ((snapshot: Snapshot) => void)[] = [];
 
   constructor(private readonly startClient: () => CoreClient) {
     this.client = this.attach(startClient());
@@ -319,6 +321,11 @@ export class App {
     this.run(this.client.setParams(set));
   }
 
+  /** Applies an answer asked of the worker elsewhere (web/explore's commits), as run does. */
+  applyAnswer(request: Promise<Snapshot>): void {
+    this.run(request);
+  }
+
   /** Applies a worker answer, or shows its error (the design stays as it was). */
   private run(request: Promise<Snapshot>): void {
     request.then(
@@ -348,6 +355,7 @@ export class App {
       panel.setWindPath(trajectory.frames, trajectory.frameCount);
     }
     this.showPlayhead();
+    for (const listener of this.snapshotListeners) listener(snapshot);
     if (!snapshot.preview) {
       this.scheduleBackup();
       this.history.show(snapshot.history, this.presetTitle, snapshot.params.sim.ground);

@@ -5,6 +5,7 @@
 import { isPresetName } from '../engine/preset-library.js';
 import { CoreClient } from '../worker/client.js';
 import { App } from './app.js';
+import { Explore, installExploreHook } from '../explore/explore.js';
 import { describeError } from './messages.js';
 import { AUTOSAVE_KEY, ShareActions } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
@@ -73,6 +74,8 @@ export async function startEditor(worker: CoreClient): Promise<void> {
   // The tests' window on the editor: only in the test build (left out of production).
   const hook: TestHook | null = __HEDGEHOG_TEST_HOOKS__ ? installTestHook(app) : null;
   const share = new ShareActions(app);
+  const explore = new Explore(app);
+  if (__HEDGEHOG_TEST_HOOKS__) installExploreHook(explore);
   app.onPresetLoaded = (name) => share.presetLoaded(name);
   const loading = document.getElementById('loading') as HTMLElement;
   try {

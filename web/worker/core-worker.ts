@@ -47,6 +47,8 @@ const handlers: { [K in Exclude<CallType, TestCall>]: Handler<K> } & {
   openLink: (s, r) => s.openLink(r.link, r.localMesh),
   inspectMesh: (s, r) => s.inspectMesh(r.fileName, r.bytes),
   importMesh: (s, r) => s.importMesh(r.fileName, r.bytes, r.options),
+  solveInput: (s) => s.solveInput(),
+  commitEntries: (s, r) => s.commitEntries(r.entries, r.basis),
   ...(__HEDGEHOG_TEST_HOOKS__
     ? {
         hang: () => {

@@ -30,7 +30,7 @@ import {
 import type { AssetSource } from '../engine/preset-library.js';
 import { decodeLink } from '../share/link.js';
 import type { Design } from '../design/types.js';
-import type { LocalMesh } from './protocol.js';
+import type { LocalMesh, SolveInput } from './protocol.js';
 
 export class DesignSession {
   private document: DesignDocument | null = null;
@@ -154,6 +154,32 @@ export class DesignSession {
   getDesign(withRedo = false): { design: Design; cursor: number } {
     const document = this.current();
     return { design: document.designAt(document.cursor, withRedo), cursor: document.cursor };
+  }
+
+  /** The design at the cursor for a solve (web/explore), its contact vertices and basis. */
+  solveInput(): SolveInput {
+    const document = this.current();
+    return {
+      design: document.designAt(document.cursor),
+      contactVertices: document.mesh ? document.mesh.vertices.slice() : null,
+      basis: { cursor: document.cursor, entries: document.history().length },
+    };
+  }
+
+  /**
+   * A solve's entries committed as one undo step, if the design is still the one the solve
+   * started from (`basis`); otherwise refused and nothing changes.
+   */
+  commitEntries(entries: HistoryEntry[], basis: SolveInput['basis']): Snapshot {
+    const document = this.current();
+    if (document.cursor !== basis.cursor || document.history().length !== basis.entries) {
+      throw new InputError(
+        'the design changed while this was being worked out; nothing was applied (try again)',
+      );
+    }
+    if (entries.length === 0) return this.snapshot(false);
+    document.commit(entries);
+    return this.snapshot(false);
   }
 
   /** Builds the open design's fast-edit factors (the first edit would otherwise). */

@@ -32,6 +32,14 @@ export interface MeshFileArgs {
   bytes: Uint8Array;
 }
 
+/** The design a solve of web/explore starts from (the cursor's), and its contact vertices. */
+export interface SolveInput {
+  design: Design;
+  contactVertices: Float64Array | null;
+  /** The document's cursor and entry count when it was taken (commitEntries checks them). */
+  basis: { cursor: number; entries: number };
+}
+
 /** Each call: its arguments and its result. */
 export interface Calls {
   loadPreset: { args: { name: string }; result: Loaded };
@@ -59,6 +67,19 @@ export interface Calls {
   inspectMesh: { args: MeshFileArgs; result: MeshSummary };
   /** Imports a mesh file as a new design (history empty); on failure nothing changes. */
   importMesh: { args: MeshFileArgs & { options: ImportOptions }; result: Loaded };
+  /**
+   * The design at the cursor for a solve of web/explore (ensemble, land here, follow a path),
+   * with its contact vertices and the basis `commitEntries` checks.
+   */
+  solveInput: { args: Record<string, never>; result: SolveInput };
+  /**
+   * A solve's answer committed as one undo step (a params entry; follow's field edits and
+   * params entry); refused, nothing changed, where the design moved off `basis` meanwhile.
+   */
+  commitEntries: {
+    args: { entries: HistoryEntry[]; basis: SolveInput['basis'] };
+    result: Snapshot;
+  };
   /** For the tests of the watchdog: the worker spins for ever and answers nothing more. */
   hang: { args: Record<string, never>; result: null };
 }

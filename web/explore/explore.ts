@@ -1,0 +1,653 @@
+// "Explore and steer" (issue 10) in the editor: the Variations view (many worlds from
+// perturbed starts, in the preview), the plots under it, "land here" (a click on the ground)
+// and "follow a path" (a CSV dropped on the preview, or File ▾ → Follow path…). The solves run
+// on the solve worker (solve-client.ts); their answers are committed through the core
+// worker's design document (`commitEntries`: one undo step, refused if the design changed
+// meanwhile), so undo, links and autosave take them as any edit.
+import { Vector3 } from 'three';
+import type { Snapshot } from '../design/view-model.js';
+import type { Progress } from '../steer/budget.js';
+import type { App } from '../ui/app.js';
+import { describeError } from '../ui/messages.js';
+import './explore.css';
+import { adoptionSet } from './ensemble-worlds.js';
+import { PlotsPanel } from './plots-panel.js';
+import { SolveCancelledError, SolveClient } from './solve-client.js';
+import type { SolveJob } from './solve-client.js';
+import type {
+  EnsembleAnswer,
+  EnsembleArgs,
+  FollowAnswer,
+  LandAnswer,
+  SolveInput,
+} from './solve-protocol.js';
+import { groundPoint, SteerMarks } from './steer-marks.js';
+import { VariationsOverlay } from './variations-overlay.js';
+
+export const ENSEMBLE_COUNT = 32;
+/** ms after the last change before the worlds are worked out again. */
+const ENSEMBLE_DEBOUNCE_MS = 250;
+/** CSS px: a press that moved less than this is a click (else the camera was orbited). */
+const CLICK_SLOP = 5;
+/** m: the drawn ground's half-size; a target beyond it is off the ground. */
+const GROUND_HALF = 30;
+export const MAX_PATH_BYTES = 20 * 1024 * 1024;
+
+const SPREAD_SLIDERS = [
+  { key: 'tilt', label: 'Tilt', unit: '°', min: 0, max: 45, step: 0.5, value: 15 },
+  { key: 'spin', label: 'Spin', unit: 'rad/s', min: 0, max: 5, step: 0.1, value: 1 },
+  { key: 'throw', label: 'Throw', unit: 'm/s', min: 0, max: 2, step: 0.05, value: 0.3 },
+] as const;
+
+type SpreadKey = (typeof SPREAD_SLIDERS)[number]['key'];
+
+function element<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  props: Partial<HTMLElementTagNameMap[K]> & { dataset?: Record<string, string> } = {},
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  const { dataset, ...rest } = props;
+  Object.assign(e, rest);
+  if (dataset) Object.assign(e.dataset, dataset);
+  return e;
+}
+
+function download(name: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
+  const a = element('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+export class Explore {
+  readonly overlay: VariationsOverlay;
+  readonly plots: PlotsPanel;
+  readonly marks: SteerMarks;
+  readonly solver = new SolveClient();
+  /** The worlds drawn, and the design they were made of. */
+  ensemble: { answer: EnsembleAnswer; basis: SolveInput['basis'] } | null = null;
+  lastLand: (LandAnswer & { target: { x: number; z: number; time?: number } }) | null = null;
+  lastFollow: FollowAnswer | null = null;
+  /** Worlds being worked out, and whether another round is wanted after them. */
+  private ensembleJob: SolveJob<EnsembleAnswer> | null = null;
+  private ensembleAgain = false;
+  private debounce: ReturnType<typeof setTimeout> | undefined;
+  /** The one land or follow solve under way. */
+  private steering: SolveJob<unknown> | null = null;
+  private landArmed = false;
+  private readonly spread: Record<SpreadKey, number> & { seed: number; gusts: boolean };
+  private readonly ui: {
+    variations: HTMLButtonElement;
+    controls: HTMLDivElement;
+    readout: HTMLSpanElement;
+    land: HTMLButtonElement;
+    landTime: HTMLInputElement;
+    status: HTMLSpanElement;
+    progress: HTMLProgressElement;
+    cancel: HTMLButtonElement;
+    fileInput: HTMLInputElement;
+  };
+
+  constructor(private readonly app: App) {
+    const view = app.preview.view;
+    this.overlay = new VariationsOverlay(view);
+    this.marks = new SteerMarks(view);
+    this.spread = {
+      ...(Object.fromEntries(SPREAD_SLIDERS.map((s) => [s.key, s.value])) as Record<
+        SpreadKey,
+        number
+      >),
+      seed: 1,
+      gusts: true,
+    };
+    const panel = view.container.parentElement as HTMLElement;
+    const bar = element('div', { className: 'explore-bar', id: 'explore-bar' });
+    const variations = element('button', {
+      id: 'variations-toggle',
+      className: 'toggle',
+      textContent: 'Variations',
+      title: `Show ${ENSEMBLE_COUNT} falls from slightly different starts (hover one, click to adopt its start)`,
+    });
+    variations.setAttribute('aria-pressed', 'false');
+    const land = element('button', {
+      id: 'land-here',
+      className: 'toggle',
+      textContent: 'Land here',
+      title:
+        'Then click on the ground: the start (tilt, spin, throw, gust seed; never the release point) is changed so the fall lands there',
+    });
+    land.setAttribute('aria-pressed', 'false');
+    const landTime = element('input', {
+      id: 'land-time',
+      type: 'number',
+      min: '0.05',
+      step: '0.1',
+      placeholder: 'any',
+      title: 'Optional: the time after release at which it should land (s, within 0.1 s)',
+    });
+    const follow = element('button', {
+      id: 'follow-path',
+      textContent: 'Follow path…',
+      title: 'A target path as CSV (t,px,py,pz[,qx,qy,qz,qw]); or drop the file on the preview',
+    });
+    const status = element('span', { className: 'explore-status', id: 'explore-status' });
+    const progress = element('progress', { id: 'explore-progress', max: 1, value: 0 });
+    progress.hidden = true;
+    const cancel = element('button', { id: 'explore-cancel', textContent: 'Cancel' });
+    cancel.hidden = true;
+    const fileInput = element('input', { type: 'file', accept: '.csv,text/csv' });
+    fileInput.hidden = true;
+    const at = element('label', { className: 'explore-time', title: landTime.title });
+    at.append('at', landTime, 's');
+    bar.append(variations, land, at, follow, status, progress, cancel, fileInput);
+
+    const controls = element('div', { className: 'explore-variations', id: 'variations-controls' });
+    controls.hidden = true;
+    for (const s of SPREAD_SLIDERS) {
+      const input = element('input', {
+        type: 'range',
+        min: String(s.min),
+        max: String(s.max),
+        step: String(s.step),
+        value: String(s.value),
+        dataset: { spread: s.key },
+      });
+      const out = element('output', { textContent: `±${s.value} ${s.unit}` });
+      input.addEventListener('input', () => {
+        this.spread[s.key] = Number(input.value);
+        out.textContent = `±${input.value} ${s.unit}`;
+        this.scheduleEnsemble();
+      });
+      const label = element('label', { title: `Spread of the starts' ${s.label.toLowerCase()}` });
+      label.append(s.label, input, out);
+      controls.append(label);
+    }
+    const seed = element('input', {
+      type: 'number',
+      min: '0',
+      step: '1',
+      value: '1',
+      id: 'variations-seed',
+      title: 'Another seed draws other starts',
+    });
+    seed.addEventListener('change', () => {
+      const v = Number(seed.value);
+      if (!Number.isInteger(v) || v < 0 || v >= 2 ** 32) {
+        seed.value = String(this.spread.seed);
+        app.messages.error('The seed must be a whole number from 0 to 4294967295.');
+        return;
+      }
+      this.spread.seed = v;
+      this.scheduleEnsemble();
+    });
+    const gusts = element('input', { type: 'checkbox', checked: true, id: 'variations-gusts' });
+    gusts.addEventListener('change', () => {
+      this.spread.gusts = gusts.checked;
+      this.scheduleEnsemble();
+    });
+    const seedLabel = element('label', { title: seed.title });
+    seedLabel.append('Seed', seed);
+    const gustLabel = element('label', {
+      title: 'Each variation also gets its own gust seed (only where the design has gusts)',
+    });
+    gustLabel.append(gusts, 'gust seed');
+    const readout = element('span', { className: 'explore-readout', id: 'variations-readout' });
+    controls.append(seedLabel, gustLabel, readout);
+
+    const playback = panel.querySelector('.stats-readout') ?? panel.querySelector('#playback');
+    (playback ?? view.container).after(bar, controls);
+    this.plots = new PlotsPanel(panel, download);
+    this.ui = {
+      variations,
+      controls,
+      readout,
+      land,
+      landTime,
+      status,
+      progress,
+      cancel,
+      fileInput,
+    };
+
+    variations.addEventListener('click', () => this.setVariations(!this.overlay.visible));
+    land.addEventListener('click', () => this.armLand(!this.landArmed));
+    follow.addEventListener('click', () => fileInput.click());
+    fileInput.addEventListener('change', () => {
+      const file = fileInput.files?.[0];
+      fileInput.value = '';
+      if (file) void this.followFile(file);
+    });
+    cancel.addEventListener('click', () => this.cancel());
+    this.installPointer();
+    this.installDrop();
+    this.addFileMenuItem();
+    app.snapshotListeners.push((s) => this.snapshotShown(s));
+    app.playback.onChange(() => this.plots.setPlayhead(app.playback.time));
+  }
+
+  // ---- Variations -------------------------------------------------------------------------
+
+  setVariations(on: boolean): void {
+    this.overlay.setVisible(on);
+    this.ui.variations.setAttribute('aria-pressed', String(on));
+    this.ui.controls.hidden = !on;
+    if (on) this.showWholeFall();
+    if (on) this.scheduleEnsemble(0);
+    else {
+      this.ensembleJob?.cancel();
+      this.plots.setEnsemble(null);
+    }
+  }
+
+  private snapshotShown(snapshot: Snapshot): void {
+    this.plots.setTrajectory(snapshot.trajectory, snapshot.params.initial.position);
+    if (!snapshot.preview && this.overlay.visible) this.scheduleEnsemble();
+  }
+
+  private scheduleEnsemble(delay = ENSEMBLE_DEBOUNCE_MS): void {
+    clearTimeout(this.debounce);
+    this.debounce = setTimeout(() => void this.runEnsemble(), delay);
+  }
+
+  /** Works the worlds out for the design at the cursor: one round at a time, the latest wins. */
+  private async runEnsemble(): Promise<void> {
+    if (!this.overlay.visible) return;
+    if (this.ensembleJob) {
+      this.ensembleAgain = true;
+      return;
+    }
+    this.ensembleAgain = false;
+    let input: SolveInput;
+    try {
+      input = await this.app.client.call('solveInput', {});
+    } catch (error) {
+      this.app.messages.error(`Variations: ${describeError(error)}`);
+      return;
+    }
+    const args: EnsembleArgs = {
+      count: ENSEMBLE_COUNT,
+      seed: this.spread.seed,
+      spread: {
+        tilt: this.spread.tilt,
+        spin: this.spread.spin,
+        throw: this.spread.throw,
+        gusts: this.spread.gusts,
+      },
+    };
+    const job = this.solver.run('ensemble', input, args);
+    this.ensembleJob = job;
+    this.ui.readout.textContent = 'working out the variations…';
+    try {
+      const answer = await job.promise;
+      this.ensemble = { answer, basis: input.basis };
+      if (this.overlay.visible) {
+        this.overlay.show(answer);
+        this.plots.setEnsemble(answer);
+      }
+      const cm = (r: number | null) => (r === null ? '–' : `${(100 * r).toFixed(1)} cm`);
+      const landed = answer.landings.filter((l) => l !== null).length;
+      this.ui.readout.textContent =
+        `${landed}/${answer.count} land · half within ${cm(answer.spread.radius_50)}, ` +
+        `90% within ${cm(answer.spread.radius_90)} · ${answer.ms.toFixed(0)} ms`;
+    } catch (error) {
+      if (!(error instanceof SolveCancelledError)) {
+        this.app.messages.error(`Variations: ${describeError(error)}`);
+      }
+      this.ui.readout.textContent = '';
+    } finally {
+      this.ensembleJob = null;
+    }
+    if (this.ensembleAgain) void this.runEnsemble();
+  }
+
+  /** Makes world i's start the design's: one params entry (undo gives the start back). */
+  async adopt(i: number): Promise<boolean> {
+    const ensemble = this.ensemble;
+    if (!ensemble || i < 0 || i >= ensemble.answer.count) return false;
+    if (i === 0) {
+      this.app.messages.info('That is the design’s own fall.');
+      return false;
+    }
+    const entries = [{ op: 'params' as const, set: adoptionSet(ensemble.answer, i) }];
+    try {
+      const snapshot = await this.app.client.call('commitEntries', {
+        entries,
+        basis: ensemble.basis,
+      });
+      this.app.applyAnswer(Promise.resolve(snapshot));
+      this.app.messages.info(`Adopted variation ${i}'s start (undo gives the previous one back).`);
+      return true;
+    } catch (error) {
+      this.app.messages.error(`Could not adopt the variation: ${describeError(error)}`);
+      return false;
+    }
+  }
+
+  // ---- Land here --------------------------------------------------------------------------
+
+  armLand(on: boolean): void {
+    this.landArmed = on;
+    this.ui.land.setAttribute('aria-pressed', String(on));
+    this.app.preview.view.container.classList.toggle('explore-aiming', on);
+    if (on) this.showWholeFall();
+    if (on) this.status('Click on the ground where it should land (Esc: stop).');
+    else this.status('');
+  }
+
+  /** Solves for a start that lands at (x, z) (and at `time`, s, where given). */
+  async landAt(x: number, z: number, time?: number): Promise<LandAnswer | null> {
+    if (this.steering) {
+      this.app.messages.error('A solve is under way: wait for it or cancel it first.');
+      return null;
+    }
+    const input = await this.app.client.call('solveInput', {});
+    const ground = input.design.sim.ground;
+    this.marks.setTarget({ x, z }, ground);
+    const target = time === undefined ? { x, z } : { x, z, time };
+    const job = this.solver.run('land', input, { target }, (p) => this.showProgress(p, 'landing'));
+    const answer = await this.steer(job, 'Land here');
+    if (!answer) return null;
+    this.lastLand = { ...answer, target };
+    const at = `(${x.toFixed(2)}, ${z.toFixed(2)})`;
+    if (!answer.reached) {
+      this.marks.setMiss(answer.landing, ground);
+      const closest = answer.landing
+        ? `the closest landing found is (${answer.landing.x.toFixed(3)}, ${answer.landing.z.toFixed(3)}) m at ${answer.landing.t.toFixed(2)} s, ${(100 * answer.miss).toFixed(1)} cm off${answer.timeMiss !== null ? ` and ${answer.timeMiss.toFixed(2)} s from the time` : ''}`
+        : 'no fall found touches the ground';
+      this.app.messages.error(
+        `Cannot land at ${at} with tilt, spin, throw and gust seed in their ranges: ${closest}. Nothing changed.`,
+      );
+      return answer;
+    }
+    const notes = answer.notes.length ? ` (${answer.notes.join('; ')})` : '';
+    if (!answer.set) {
+      this.app.messages.info(`It already lands at ${at}: nothing to change.${notes}`);
+      return answer;
+    }
+    const committed = await this.commit([{ op: 'params', set: answer.set }], input.basis);
+    if (committed) {
+      this.app.messages.info(
+        `Lands at ${at}, ${(100 * answer.miss).toFixed(1)} cm off, in ${answer.evaluations} falls (one undoable step).${notes}`,
+      );
+    }
+    return answer;
+  }
+
+  // ---- Follow a path ----------------------------------------------------------------------
+
+  async followFile(file: File): Promise<FollowAnswer | null> {
+    if (file.size > MAX_PATH_BYTES) {
+      this.app.messages.error(
+        `${file.name}: larger than ${MAX_PATH_BYTES / 2 ** 20} MB; the design is unchanged.`,
+      );
+      return null;
+    }
+    return this.followText(await file.text(), file.name);
+  }
+
+  /** Fits the design so its fall follows the path in `csv` (formats.md's columns). */
+  async followText(csv: string, name = 'path.csv'): Promise<FollowAnswer | null> {
+    if (this.steering) {
+      this.app.messages.error('A solve is under way: wait for it or cancel it first.');
+      return null;
+    }
+    const input = await this.app.client.call('solveInput', {});
+    const job = this.solver.run('follow', input, { csv, name }, (p) =>
+      this.showProgress(p, 'following'),
+    );
+    const answer = await this.steer(job, `Follow ${name}`);
+    if (!answer) return null;
+    this.lastFollow = answer;
+    this.marks.setPath(answer.position);
+    const cm = (m: number) => `${(100 * m).toFixed(1)} cm`;
+    const committed = await this.commit(answer.entries, input.basis);
+    if (committed) {
+      this.app.messages.info(
+        `Following ${name}: RMS ${cm(answer.rmsBefore)} → ${cm(answer.rmsAfter)}, ` +
+          `${answer.entries.length} history entries (one undo step), ${answer.evaluations} falls.`,
+      );
+      this.status(`path RMS ${cm(answer.rmsBefore)} → ${cm(answer.rmsAfter)}`);
+    }
+    return answer;
+  }
+
+  // ---- Shared -----------------------------------------------------------------------------
+
+  /** Cancels the land or follow solve under way, or the variations being worked out. */
+  cancel(): void {
+    this.steering?.cancel();
+    this.ensembleJob?.cancel();
+  }
+
+  private async steer<T>(job: SolveJob<T>, what: string): Promise<T | null> {
+    this.steering = job as SolveJob<unknown>;
+    this.ui.cancel.hidden = false;
+    this.ui.progress.hidden = false;
+    this.ui.progress.removeAttribute('value');
+    this.status(`${what}…`);
+    try {
+      return await job.promise;
+    } catch (error) {
+      if (error instanceof SolveCancelledError) {
+        this.app.messages.info(`${what}: cancelled; nothing changed.`);
+      } else {
+        this.app.messages.error(`${what}: ${describeError(error)}. The design is unchanged.`);
+      }
+      this.marks.setTarget(null);
+      return null;
+    } finally {
+      this.steering = null;
+      this.ui.cancel.hidden = true;
+      this.ui.progress.hidden = true;
+      this.status('');
+      // Ending the worker for a cancel ends the variations' round too: work them out again.
+      if (this.overlay.visible && !this.ensembleJob) this.scheduleEnsemble(0);
+    }
+  }
+
+  private async commit(
+    entries: SolveInput['design']['history'],
+    basis: SolveInput['basis'],
+  ): Promise<boolean> {
+    try {
+      const snapshot = await this.app.client.call('commitEntries', { entries, basis });
+      this.app.applyAnswer(Promise.resolve(snapshot));
+      return true;
+    } catch (error) {
+      this.app.messages.error(describeError(error));
+      return false;
+    }
+  }
+
+  private showProgress(p: Progress, what: string): void {
+    this.ui.progress.value = p.evaluations / p.maxEvaluations;
+    const best = Number.isFinite(p.best) ? `, best ${(100 * p.best).toFixed(1)} cm` : '';
+    this.status(`${what}: ${p.evaluations} falls${best}`);
+  }
+
+  /** The camera frames the whole fall (the playback bar's "follow" box unticked with it). */
+  private showWholeFall(): void {
+    if (!this.app.preview.follow) return;
+    const boxes = document.querySelectorAll<HTMLInputElement>('#playback label input');
+    const follow = [...boxes].find((b) => b.parentElement?.textContent?.trim() === 'follow');
+    if (follow) follow.click();
+    else this.app.preview.setFollow(false);
+  }
+
+  private status(text: string): void {
+    this.ui.status.textContent = text;
+  }
+
+  private installPointer(): void {
+    const view = this.app.preview.view;
+    const surface = view.surface;
+    let down: { x: number; y: number } | null = null;
+    const local = (e: PointerEvent) => {
+      const r = view.container.getBoundingClientRect();
+      return { x: e.clientX - r.left, y: e.clientY - r.top };
+    };
+    surface.addEventListener('pointerdown', (e) => {
+      if (e.button === 0) down = local(e);
+    });
+    surface.addEventListener('pointermove', (e) => {
+      if (!this.overlay.visible || e.buttons !== 0) return;
+      const p = local(e);
+      const i = this.overlay.pick(p.x, p.y);
+      if (i !== this.overlay.highlighted) this.overlay.highlight(i);
+      surface.style.cursor = i >= 0 || this.landArmed ? 'pointer' : '';
+    });
+    surface.addEventListener('pointerup', (e) => {
+      const p = local(e);
+      const start = down;
+      down = null;
+      if (!start || Math.hypot(p.x - start.x, p.y - start.y) > CLICK_SLOP) return;
+      if (this.landArmed) {
+        void this.clickGround(p.x, p.y);
+        return;
+      }
+      if (this.overlay.visible) {
+        const i = this.overlay.pick(p.x, p.y);
+        if (i >= 0) void this.adopt(i);
+      }
+    });
+    window.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && this.landArmed) this.armLand(false);
+    });
+  }
+
+  private async clickGround(x: number, y: number): Promise<void> {
+    const ground = this.app.snapshot?.params.sim.ground ?? 0;
+    const hit = groundPoint(this.app.preview.view, x, y, ground);
+    if (!hit || Math.abs(hit.x) > GROUND_HALF || Math.abs(hit.z) > GROUND_HALF) {
+      this.app.messages.error('That point is not on the ground: click on the ground plane.');
+      return;
+    }
+    const text = this.ui.landTime.value.trim();
+    const time = text === '' ? undefined : Number(text);
+    if (time !== undefined && !(Number.isFinite(time) && time > 0)) {
+      this.app.messages.error(`Landing time "${text}": a positive number of seconds, or empty.`);
+      return;
+    }
+    this.armLand(false);
+    await this.landAt(hit.x, hit.z, time);
+  }
+
+  private installDrop(): void {
+    const container = this.app.preview.view.container;
+    container.addEventListener('dragover', (e) => {
+      if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
+    });
+    container.addEventListener('drop', (e) => {
+      const file = e.dataTransfer?.files[0];
+      if (!file || !/\.csv$/i.test(file.name)) return; // a design or a mesh: the page's drop
+      e.preventDefault();
+      e.stopPropagation();
+      void this.followFile(file);
+    });
+  }
+
+  /** "Follow path…" in the File menu (share-actions.ts builds the menu). */
+  private addFileMenuItem(): void {
+    const add = () => {
+      const items = document.querySelector('#file-menu .file-menu-items');
+      if (!items) return false;
+      const button = element('button', {
+        id: 'follow-path-menu',
+        textContent: 'Follow path…',
+        title: this.ui.fileInput.title || 'Fit the design to follow a target path (CSV)',
+      });
+      button.addEventListener('click', () => {
+        (document.getElementById('file-menu') as HTMLDetailsElement | null)?.removeAttribute(
+          'open',
+        );
+        this.ui.fileInput.click();
+      });
+      items.append(button);
+      return true;
+    };
+    if (!add()) queueMicrotask(() => void add());
+  }
+}
+
+/** The tests' window on these views (test build only). */
+export interface ExploreHook {
+  setVariations(on: boolean): void;
+  ensemble(): {
+    count: number;
+    landings: ({ x: number; z: number; t: number } | null)[];
+    radius_50: number | null;
+    radius_90: number | null;
+    ms: number;
+    starts: unknown[];
+  } | null;
+  busy(): number;
+  landingOnScreen(i: number): { x: number; y: number } | null;
+  highlighted(): number;
+  plotPixels(quantity: string): { width: number; height: number; current: number; band: number };
+  lastLand(): Explore['lastLand'];
+  /** CSS px of the page of a world point in the preview. */
+  screenOf(x: number, y: number, z: number): { x: number; y: number };
+  lastFollow(): Omit<FollowAnswer, 't' | 'position'> | null;
+}
+
+declare global {
+  interface Window {
+    __hedgehogExplore?: ExploreHook;
+  }
+}
+
+export function installExploreHook(explore: Explore): void {
+  window.__hedgehogExplore = {
+    setVariations: (on) => explore.setVariations(on),
+    ensemble: () => {
+      const a = explore.ensemble?.answer;
+      return a
+        ? {
+            count: a.count,
+            landings: a.landings,
+            radius_50: a.spread.radius_50,
+            radius_90: a.spread.radius_90,
+            ms: a.ms,
+            starts: a.starts,
+          }
+        : null;
+    },
+    busy: () => explore.solver.busy,
+    landingOnScreen: (i) => explore.overlay.landingOnScreen(i),
+    highlighted: () => explore.overlay.highlighted,
+    plotPixels: (quantity) => {
+      const canvas = explore.plots.canvasOf(quantity as never);
+      if (!canvas) return { width: 0, height: 0, current: 0, band: 0 };
+      const ctx = canvas.getContext('2d') as CanvasRenderingContext2D;
+      const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      let current = 0;
+      let band = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        const [r, g, b, a] = [data[i], data[i + 1], data[i + 2], data[i + 3]];
+        if (a > 0 && r > 150 && g < 110 && b < 90) current++;
+        else if (a > 0 && b > r + 25 && b > 60) band++;
+      }
+      return { width: canvas.width, height: canvas.height, current, band };
+    },
+    lastLand: () => explore.lastLand,
+    screenOf: (x, y, z) => {
+      const view = explore.overlay.viewOf();
+      const r = view.container.getBoundingClientRect();
+      const s = view.toScreen(new Vector3(x, y, z));
+      return { x: r.left + s.x, y: r.top + s.y };
+    },
+    lastFollow: () => {
+      const f = explore.lastFollow;
+      if (!f) return null;
+      return {
+        rmsBefore: f.rmsBefore,
+        rmsAfter: f.rmsAfter,
+        evaluations: f.evaluations,
+        entries: f.entries,
+        ms: f.ms,
+      };
+    },
+  };
+}
