@@ -1,20 +1,69 @@
 // The wind at the body in the preview: an arrow upwind of the body pointing along the wind
 // (longer for a stronger wind) and streaks drifting past it with the wind, both at the
-// playhead's frame. Where the wind comes from is a WindSource: the design's steady wind now;
-// gusts (design.air.gust) plug in as a source that varies over the frames.
+// playhead's frame. Where the wind comes from is a WindSource: the design's steady wind, or,
+// with gusts (air.gust), the wind w(t, x) of model.md at each frame's time and body position
+// (design/gust.ts), so that the arrow swings and the streaks speed up and slow down with the
+// gusts over the playback.
 import * as THREE from 'three';
+import { windField } from '../design/gust.js';
 import { FRAME_STRIDE } from '../design/trajectory.js';
-import type { Vec3 } from '../design/types.js';
+import type { Air, Vec3 } from '../design/types.js';
 import type { PackedTrajectory } from '../worker/protocol.js';
 
 /** The wind at the body at frame `index` of a fall, world frame, m/s, written into `out`. */
 export interface WindSource {
   at(trajectory: PackedTrajectory, index: number, out: THREE.Vector3): THREE.Vector3;
+  /** How far the air has moved (m, ∫|w| dt) from the first frame to frame `index`. */
+  travelled(trajectory: PackedTrajectory, index: number): number;
 }
 
 /** The same wind at every frame (design.air.wind). */
 export function steadyWind(wind: Vec3): WindSource {
-  return { at: (_t, _i, out) => out.set(wind[0], wind[1], wind[2]) };
+  const speed = Math.hypot(wind[0], wind[1], wind[2]);
+  return {
+    at: (_t, _i, out) => out.set(wind[0], wind[1], wind[2]),
+    travelled: (t, i) => t.frames[i * FRAME_STRIDE] * speed,
+  };
+}
+
+/**
+ * The wind of a design's air at the body, frame by frame: steady without gusts; with gusts,
+ * w(t, x) at each frame's time and centre of mass (the gusts' clock from `start`, sim.start),
+ * computed once per fall (16 cosines per axis and frame) with the air's path ∫|w| dt.
+ */
+export function designWind(air: Pick<Air, 'wind' | 'gust'>, start: number): WindSource {
+  const field = windField(air, start);
+  if (!field.gusty) return steadyWind(air.wind);
+  let cached: { trajectory: PackedTrajectory; wind: Float64Array; path: Float64Array } | null =
+    null;
+  const framesOf = (trajectory: PackedTrajectory) => {
+    if (cached?.trajectory === trajectory) return cached;
+    const n = trajectory.frameCount;
+    const f = trajectory.frames;
+    const wind = new Float64Array(3 * n);
+    const path = new Float64Array(n);
+    const w = [0, 0, 0];
+    for (let i = 0; i < n; i++) {
+      const o = i * FRAME_STRIDE;
+      field.at(f[o], f.subarray(o + 1, o + 4), w);
+      wind.set(w, 3 * i);
+      if (i > 0) {
+        const speed = (k: number) => Math.hypot(wind[3 * k], wind[3 * k + 1], wind[3 * k + 2]);
+        path[i] = path[i - 1] + 0.5 * (speed(i - 1) + speed(i)) * (f[o] - f[o - FRAME_STRIDE]);
+      }
+    }
+    cached = { trajectory, wind, path };
+    return cached;
+  };
+  const clamp = (t: PackedTrajectory, i: number) => Math.max(0, Math.min(t.frameCount - 1, i));
+  return {
+    at: (t, i, out) => {
+      const { wind } = framesOf(t);
+      const k = 3 * clamp(t, i);
+      return out.set(wind[k], wind[k + 1], wind[k + 2]);
+    },
+    travelled: (t, i) => framesOf(t).path[clamp(t, i)],
+  };
 }
 
 const STREAKS = 14;
@@ -101,7 +150,7 @@ export class WindIndicator {
     b.crossVectors(along, a);
     const span = 10 * r;
     const streak = Math.min(0.4 * span, Math.max(r, speed * 0.06));
-    const drift = (f[o] * speed) / span;
+    const drift = this.source.travelled(trajectory, index) / span;
     const p = this.streakPoints.array as Float32Array;
     const point = new THREE.Vector3();
     for (let k = 0; k < STREAKS; k++) {

@@ -12,7 +12,7 @@ import { findSymmetryPlane, mirrorEntry, mirrorMap, SYMMETRIC_ERROR } from '../e
 import { Playback } from '../preview/playback.js';
 import { playbackControls } from '../preview/playback-controls.js';
 import { PreviewPanel } from '../preview/preview-panel.js';
-import { steadyWind } from '../preview/wind-indicator.js';
+import { designWind } from '../preview/wind-indicator.js';
 import { SharedBody } from '../render/body-geometry.js';
 import { Stage } from '../render/stage.js';
 import type { View } from '../render/view.js';
@@ -112,8 +112,10 @@ export class App {
     this.stats = new StatsReadout(byId('playback'));
     this.playback.onChange(() => this.showPlayhead());
     this.history = new HistoryList(byId('history'), (index) => this.run(this.client.jumpTo(index)));
-    this.params = new ParametersPanel(byId('params'), (set, preview) =>
-      this.setParams(set, preview),
+    this.params = new ParametersPanel(
+      byId('params'),
+      (set, preview) => this.setParams(set, preview),
+      (message) => this.messages.error(message),
     );
     this.buildToolbar();
     splitter(byId('splitter'), byId('workspace'));
@@ -349,7 +351,7 @@ export class App {
     const trajectory = snapshot.trajectory;
     this.playback.setTrajectory(trajectory.frameCount, trajectory.fps);
     this.stats.update(trajectory);
-    this.preview.setWind(steadyWind(snapshot.params.air.wind));
+    this.preview.setWind(designWind(snapshot.params.air, snapshot.params.sim.start));
     this.preview.setTrajectory(trajectory, this.playback.frame);
     for (const panel of Object.values(this.panels)) {
       panel.setWindPath(trajectory.frames, trajectory.frameCount);
@@ -360,7 +362,7 @@ export class App {
       this.scheduleBackup();
       this.history.show(snapshot.history, this.presetTitle, snapshot.params.sim.ground);
       if (trajectory.end === 'diverged') this.messages.error(divergedMessage(trajectory));
-      this.params.show(snapshot.params);
+      this.params.show(snapshot.params, snapshot.history);
       byId<HTMLButtonElement>('undo').disabled = snapshot.history.cursor === 0;
       byId<HTMLButtonElement>('redo').disabled =
         snapshot.history.cursor >= snapshot.history.entries.length;
