@@ -54,7 +54,10 @@ describe('gusty wind (model.md)', () => {
       { wind: [0, 0, 0], gust: { seed: 3, intensity: [0.8, 0.3], band: [0.05, 2] } },
       2,
     );
-    const [a, b] = [[0, 0, 0], [0, 0, 0]];
+    const [a, b] = [
+      [0, 0, 0],
+      [0, 0, 0],
+    ];
     field.at(1, [0, 0, 0], a);
     field.at(1, [5, -3, 9], b);
     expect(b).toEqual(a);

@@ -80,16 +80,22 @@ describe('term scales', () => {
     const estimate = termValues(am, read(state()));
     const bent = termValues(am, read(state({ 'body.addedMass.rotational': A })));
     expect(termScale(bent, estimate)).toBeNull();
-    expect(termScale(estimate, termValues(am, () => [[0, 0, 0], [0, 0, 0], [0, 0, 0]]))).toBeNull();
+    expect(
+      termScale(
+        estimate,
+        termValues(am, () => [
+          [0, 0, 0],
+          [0, 0, 0],
+          [0, 0, 0],
+        ]),
+      ),
+    ).toBeNull();
   });
 
   it('keeps the estimate through off, on, undo: from the history’s `from` values', () => {
     const start = state();
     const estimate0 = termValues(am, read(start));
-    const entries = history(start, [
-      scaledSet(am, estimate0, 1.5),
-      scaledSet(am, estimate0, 0),
-    ]);
+    const entries = history(start, [scaledSet(am, estimate0, 1.5), scaledSet(am, estimate0, 0)]);
     // At the end (off), the estimate is still the origin's, and on restores ×1.5.
     const now = termValues(am, read({ ...start, ...entries[0].set, ...entries[1].set }));
     const estimate = termEstimate(am, entries, now);
@@ -146,7 +152,9 @@ describe('term scales', () => {
       'gust band high 2 → 3 Hz',
     ]);
     // Without the estimates (or for a hand-written tensor) the values are said as before.
-    expect(describeEntry(entries[3])).toBe('rotational lift (0.004, 0, 0.002) → (0.006, 0, 0.003) m³');
+    expect(describeEntry(entries[3])).toBe(
+      'rotational lift (0.004, 0, 0.002) → (0.006, 0, 0.003) m³',
+    );
     expect(describeEntry(entries[0])).toBe('added mass changed; added inertia changed');
   });
 });

@@ -49,7 +49,9 @@ export function windField(air: Pick<Air, 'wind' | 'gust'>, start: number): WindF
   const gusty = sigmaH !== 0 || sigmaV !== 0;
   const speed2 = mean[0] ** 2 + mean[1] ** 2 + mean[2] ** 2;
   const advection: Vec3 =
-    Math.sqrt(speed2) >= STILL_WIND ? [mean[0] / speed2, mean[1] / speed2, mean[2] / speed2] : [0, 0, 0];
+    Math.sqrt(speed2) >= STILL_WIND
+      ? [mean[0] / speed2, mean[1] / speed2, mean[2] / speed2]
+      : [0, 0, 0];
   const [lo, hi] = air.gust.band;
   const omega = new Float64Array(GUST_PARTIALS);
   const amplitude = new Float64Array(GUST_PARTIALS);
@@ -64,7 +66,8 @@ export function windField(air: Pick<Air, 'wind' | 'gust'>, start: number): WindF
   for (let j = 0; j < GUST_PARTIALS; j++) amplitude[j] *= c;
   const u = gusty ? splitmix64Uniforms(air.gust.seed, 3 * GUST_PARTIALS) : [];
   const phase = u.map((x) => 2 * Math.PI * x);
-  const dot = (x: ArrayLike<number>) => x[0] * advection[0] + x[1] * advection[1] + x[2] * advection[2];
+  const dot = (x: ArrayLike<number>) =>
+    x[0] * advection[0] + x[1] * advection[1] + x[2] * advection[2];
 
   return {
     gusty,

@@ -107,7 +107,11 @@ export type TermEstimates = Partial<Record<TermName, TermValues>>;
  * A params entry: each key it sets, "; "-joined (the inertia that follows a mass, noted; a
  * term's keys as one change of its on/off or scale where `estimates` gives its estimate).
  */
-export function describeParams(entry: ParamsEntry, ground = 0, estimates: TermEstimates = {}): string {
+export function describeParams(
+  entry: ParamsEntry,
+  ground = 0,
+  estimates: TermEstimates = {},
+): string {
   const terms: string[] = [];
   const byTerm = new Set<string>();
   for (const term of Object.values(TERMS)) {
@@ -148,6 +152,10 @@ export function describeFieldEdit(entry: FieldEdit): string {
  * Any history entry in words; `ground` (m) is the ground height the drop height is above,
  * `estimates` the terms' estimates along its history (term-scales.ts `termEstimates`).
  */
-export function describeEntry(entry: HistoryEntry, ground = 0, estimates: TermEstimates = {}): string {
+export function describeEntry(
+  entry: HistoryEntry,
+  ground = 0,
+  estimates: TermEstimates = {},
+): string {
   return isParamsEntry(entry) ? describeParams(entry, ground, estimates) : describeFieldEdit(entry);
 }

@@ -131,11 +131,16 @@ export function termScale(
 }
 
 /** A params entry's `set` for scale × estimate (scale 0: off), tensors as 3 rows. */
-export function scaledSet(term: Term, estimate: TermValues, scale: number): Record<string, unknown> {
+export function scaledSet(
+  term: Term,
+  estimate: TermValues,
+  scale: number,
+): Record<string, unknown> {
   const set: Record<string, unknown> = {};
   term.keys.forEach((key, k) => {
     const flat = (estimate[k] ?? []).map((x) => (scale === 0 ? 0 : scale * x));
-    set[key] = layoutField(key)?.check === 'psd' ? [0, 3, 6].map((i) => flat.slice(i, i + 3)) : flat;
+    set[key] =
+      layoutField(key)?.check === 'psd' ? [0, 3, 6].map((i) => flat.slice(i, i + 3)) : flat;
   });
   return set;
 }
@@ -198,7 +203,11 @@ export function maxScale(term: Term, estimate: TermValues): number {
 export function termEstimates(entries: readonly HistoryEntry[]): Record<TermName, TermValues> {
   const out = {} as Record<TermName, TermValues>;
   for (const term of Object.values(TERMS)) {
-    out[term.name] = termEstimate(term, entries, term.keys.map(() => []));
+    out[term.name] = termEstimate(
+      term,
+      entries,
+      term.keys.map(() => []),
+    );
   }
   return out;
 }
