@@ -9,26 +9,16 @@
 //   w(t, x) = wind + (σ_h g_x(τ), σ_v g_y(τ), σ_h g_z(τ)), τ = t + sim.start − x·w̄/|w̄|²
 //   (τ = t + sim.start where |w̄| < 1e−9); the rate along a motion v: ∂w/∂t + (v·∇)w.
 import type { Air, Vec3 } from './types.js';
+import { splitmixRandom } from './splitmix64.js';
 
 export const GUST_PARTIALS = 16;
 /** m/s: below this mean wind the gusts do not travel (model.md). */
 const STILL_WIND = 1e-9;
 
-const MASK = (1n << 64n) - 1n;
-
-/** splitmix64 (Steele, Lea & Flood 2014): uniform numbers in [0, 1) from a seed. */
+/** The first `count` uniform numbers in [0, 1) of splitmix64 seeded with `seed`. */
 export function splitmix64Uniforms(seed: number, count: number): number[] {
-  let state = BigInt(seed) & MASK;
-  const out: number[] = [];
-  for (let i = 0; i < count; i++) {
-    state = (state + 0x9e3779b97f4a7c15n) & MASK;
-    let z = state;
-    z = ((z ^ (z >> 30n)) * 0xbf58476d1ce4e5b9n) & MASK;
-    z = ((z ^ (z >> 27n)) * 0x94d049bb133111ebn) & MASK;
-    z ^= z >> 31n;
-    out.push(Number(z >> 11n) / 2 ** 53);
-  }
-  return out;
+  const next = splitmixRandom(seed);
+  return Array.from({ length: count }, next);
 }
 
 /** The wind of a design's air at any time and place of its fall (t from the first frame). */
