@@ -202,6 +202,15 @@ describe('explore and steer', () => {
     expect(await page.evaluate(() => window.__hedgehog!.message())).toMatch(/NaN|finite/);
     expect((await page.evaluate(() => window.__hedgehog!.history())).entries.length).toBe(0);
 
+    // Cancelled midway: a message, nothing changed.
+    await drop('drift.csv', `${rows.join('\n')}\n`);
+    await page.waitForSelector('#explore-cancel:not([hidden])');
+    await page.click('#explore-cancel');
+    await settleAll(page);
+    expect(await page.evaluate(() => window.__hedgehog!.message())).toMatch(/cancelled/);
+    expect((await page.evaluate(() => window.__hedgehog!.history())).entries.length).toBe(0);
+    expect(await page.evaluate(() => window.__hedgehogExplore!.lastFollow())).toBeNull();
+
     await drop('drift.csv', `${rows.join('\n')}\n`);
     await page.waitForFunction(() => window.__hedgehogExplore!.lastFollow() !== null, null, {
       timeout: 90_000,

@@ -12,6 +12,7 @@ import { designFields } from '../engine/editing.js';
 import { buildPreset } from '../engine/preset-library.js';
 import { bodyMesh, contactVertices } from '../engine/body-mesh.js';
 import { runEnsemble } from '../engine/ensemble-run.js';
+import { ensembleWorlds } from '../explore/ensemble-worlds.js';
 import { simulateRaw } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
@@ -172,6 +173,16 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     }),
   );
 
+  // The editor's Variations view (web/explore/ensemble-worlds.ts, one FallRunner): 32 worlds
+  // of new fields with the view's default spreads (tilt 15°, spin 1 rad/s, throw 0.3 m/s).
+  const ensembleEditorMs = timeEach(freshLeaf, (design) =>
+    ensembleWorlds(
+      core,
+      { design, contactVertices: vertices ?? null },
+      { count: 32, seed: 1, spread: { tilt: 15, spin: 1, throw: 0.3, gusts: true } },
+    ),
+  );
+
   const sceneFigures = await sceneBenchFigures(core);
   const steerFigures = await steerBenchFigures(core, publicAssets);
 
@@ -196,6 +207,7 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     simulate_full_exact_ms: round(simulateFullExactMs),
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
+    ensemble_editor_ms: round(ensembleEditorMs),
     ...sceneFigures,
     ...steerFigures,
     wasm_kb_gz: round(gzipSync(wasm, { level: 9 }).length / 1024),

@@ -9,17 +9,53 @@ import { landingSpread } from '../engine/ensemble-run.js';
 import { perturbedStarts, seededRandom } from '../engine/perturb.js';
 import { FallRunner, groundHit } from '../steer/fall.js';
 import type { GroundHit } from '../steer/fall.js';
-import type { EnsembleAnswer, EnsembleArgs, SolveInput } from './solve-protocol.js';
+import type { LandingSpread } from '../engine/ensemble-run.js';
+import type { StartSpread } from '../engine/perturb.js';
+import type { Design, InitialState } from '../design/types.js';
 
 /** Mixed into the seed of the gust seeds' generator, so the starts' draws stay as they are. */
 const GUST_STREAM = 0x5bd1e995;
 
 export const MAX_WORLDS = 256;
 
+export interface EnsembleSpread extends StartSpread {
+  /** Each world also gets its own gust seed (only where the design has gusts). */
+  gusts: boolean;
+}
+
+export interface EnsembleArgs {
+  count: number;
+  /** The generator's seed: another seed, other worlds. */
+  seed: number;
+  spread: EnsembleSpread;
+}
+
+export interface EnsembleAnswer {
+  count: number;
+  fps: number;
+  /** Every world's frames one after another (FRAME_STRIDE doubles a frame). */
+  frames: Float64Array;
+  /** World i's frames are offsets[i] ≤ frame < offsets[i + 1]. */
+  offsets: Int32Array;
+  starts: InitialState[];
+  gustSeeds: number[];
+  landings: (GroundHit | null)[];
+  spread: LandingSpread;
+  /** The mean landing point of the worlds that land. */
+  centre: { x: number; z: number } | null;
+  ms: number;
+}
+
+/** The design of the worlds and its contact vertices (the solve worker's SolveInput). */
+export interface WorldsInput {
+  design: Design;
+  contactVertices: Float64Array | null;
+}
+
 /** The worlds of `args` for the design of `input`; `check` runs before every fall. */
 export function ensembleWorlds(
   core: HedgehogCore,
-  input: SolveInput,
+  input: WorldsInput,
   args: EnsembleArgs,
   check: () => void = () => undefined,
 ): EnsembleAnswer {

@@ -4,43 +4,14 @@
 // (the worker is ended). Their answers are only proposals: the main thread commits them
 // through the core worker's design document (`commitEntries`), which refuses them if the
 // design changed meanwhile.
-import type { LandingSpread } from '../engine/ensemble-run.js';
-import type { StartSpread } from '../engine/perturb.js';
-import type { HistoryEntry, InitialState } from '../design/types.js';
+import type { EnsembleAnswer, EnsembleArgs } from './ensemble-worlds.js';
+import type { HistoryEntry } from '../design/types.js';
 import type { Progress } from '../steer/budget.js';
 import type { GroundHit } from '../steer/fall.js';
 import type { LandTarget } from '../steer/land.js';
 import type { SolveInput } from '../worker/protocol.js';
 
-export type { SolveInput };
-
-export interface EnsembleSpread extends StartSpread {
-  /** Each world also gets its own gust seed (only where the design has gusts). */
-  gusts: boolean;
-}
-
-export interface EnsembleArgs {
-  count: number;
-  /** The generator's seed: another seed, other worlds. */
-  seed: number;
-  spread: EnsembleSpread;
-}
-
-export interface EnsembleAnswer {
-  count: number;
-  fps: number;
-  /** Every world's frames one after another (FRAME_STRIDE doubles a frame). */
-  frames: Float64Array;
-  /** World i's frames are offsets[i] ≤ frame < offsets[i + 1]. */
-  offsets: Int32Array;
-  starts: InitialState[];
-  gustSeeds: number[];
-  landings: (GroundHit | null)[];
-  spread: LandingSpread;
-  /** The mean landing point of the worlds that land. */
-  centre: { x: number; z: number } | null;
-  ms: number;
-}
+export type { EnsembleAnswer, EnsembleArgs, SolveInput };
 
 export interface LandAnswer {
   reached: boolean;

@@ -10,6 +10,7 @@ import type { Progress } from '../steer/budget.js';
 import { followPath } from '../steer/follow.js';
 import { solveLanding } from '../steer/land.js';
 import { parseTargetPath } from '../steer/path-csv.js';
+import { FREE_QUANTITIES } from '../steer/start-space.js';
 import { ensembleWorlds } from './ensemble-worlds.js';
 import type { FollowAnswer, LandAnswer, SolveMessage, SolveRequest } from './solve-protocol.js';
 
@@ -50,7 +51,10 @@ function run(
       return { result, transfer: [result.frames.buffer, result.offsets.buffer] };
     }
     case 'land': {
+      // The gust seed is free only where the design has gusts (else it changes nothing).
+      const gusty = design.air.gust.intensity.some((s) => s > 0);
       const solved = solveLanding(core, design, request.target, {
+        free: gusty ? FREE_QUANTITIES : FREE_QUANTITIES.filter((q) => q !== 'wind-seed'),
         contactVertices,
         onProgress: progressOf(request.id),
       });

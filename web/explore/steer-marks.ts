@@ -19,11 +19,11 @@ export class SteerMarks {
       side: THREE.DoubleSide,
       depthWrite: false,
     });
-    const ring = new THREE.Mesh(new THREE.RingGeometry(0.02, 0.03, 40), material);
+    const ring = new THREE.Mesh(new THREE.RingGeometry(0.035, 0.05, 48), material);
     ring.rotation.x = -Math.PI / 2;
     ring.position.y = 0.006;
-    const post = new THREE.Mesh(new THREE.CylinderGeometry(0.003, 0.003, 0.12, 8), material);
-    post.position.y = 0.06;
+    const post = new THREE.Mesh(new THREE.CylinderGeometry(0.004, 0.004, 0.3, 8), material);
+    post.position.y = 0.15;
     this.target.add(ring, post);
     this.target.visible = false;
     this.miss = new THREE.Mesh(

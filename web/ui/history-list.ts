@@ -45,7 +45,20 @@ export class HistoryList {
       const rest = history.entries.slice(bounds[s - 1] + 1, bounds[s]);
       const more = rest.reduce((n, e) => n + (isParamsEntry(e) ? 0 : e.indices.length), 0);
       const text = describeEntry(first, ground, estimates);
-      item(bounds[s], text + (rest.length ? ` · mirrored (+${more})` : ''));
+      // A mirrored stroke is one copy of the same op on the same field; any other group (a
+      // solve's answer: web/explore's follow) is several entries taken as one step.
+      const mirrored =
+        rest.length === 1 &&
+        !isParamsEntry(first) &&
+        !isParamsEntry(rest[0]) &&
+        rest[0].field === first.field &&
+        rest[0].op === first.op;
+      const suffix = !rest.length
+        ? ''
+        : mirrored
+          ? ` · mirrored (+${more})`
+          : ` · +${rest.length} more entries, one step`;
+      item(bounds[s], text + suffix);
     }
     this.list.replaceChildren(...items);
     this.list.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
