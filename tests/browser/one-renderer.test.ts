@@ -59,7 +59,17 @@ describe('one renderer', () => {
   it('has exactly one WebGL context, on the stage canvas behind the panels', async () => {
     const contexts = await page.evaluate(() => window.__contexts);
     expect(contexts).toEqual([{ kind: 'webgl2', canvas: 'stage-canvas' }]);
-    expect(await page.evaluate(() => document.querySelectorAll('canvas').length)).toBe(1);
+    // One canvas besides the plots' (web/explore: uPlot's 2D canvases, no WebGL).
+    const canvases = await page.evaluate(() =>
+      [...document.querySelectorAll('canvas')].filter((c) => !c.closest('.explore-plots')),
+    );
+    expect(canvases.length).toBe(1);
+    const plots = await page.evaluate(() =>
+      [...document.querySelectorAll('.explore-plots canvas')].map(
+        (c) => (c as HTMLCanvasElement).getContext('2d') !== null,
+      ),
+    );
+    expect(plots.every(Boolean)).toBe(true);
     await expectEveryViewDrawn();
     expect(errors).toEqual([]);
   });
