@@ -9,6 +9,7 @@ import { validateBytes } from 'gltf-validator';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, openEditor, ROOT, screenshot, settle } from './harness.js';
+import { drag, sampleNear } from './helpers.js';
 
 let browser: Browser;
 const url = () => inject('editorUrl');
@@ -121,6 +122,13 @@ describe('scene mode', () => {
     expect(clicked).toBe(true);
     expect(await page.textContent('#scene-selection')).toMatch(/descent.*m\/s/);
     await page.evaluate(() => window.__hedgehogScene!.seek(2.5));
+    await page.click('#message-close');
+    await page.click('#scene-frame');
+    await page.evaluate(() => {
+      const hook = window.__hedgehogScene!;
+      const c = (hook.state().emitter as { center: number[] }).center;
+      hook.aim([c[0] + 3, 2.5, c[2] + 4.6], [c[0] + 0.8, 1.5, c[2]]);
+    });
     await settle(page);
     const shot = await screenshot(page, 'scene');
     await mkdir(join(ROOT, 'docs', 'images'), { recursive: true });
@@ -146,6 +154,31 @@ describe('scene mode', () => {
     expect(json.animations[0].channels.length).toBe(3 * 120);
     const report = await validateBytes(new Uint8Array(glb));
     expect(report.issues.numErrors).toBe(0);
+
+    // A long run cancelled: the bodies of the last run stay.
+    await page.fill('#scene-count', '4000');
+    await page.press('#scene-count', 'Enter');
+    await page.waitForFunction(() => window.__hedgehogScene!.state().running);
+    await page.click('#scene-cancel');
+    await page.waitForFunction(() => !window.__hedgehogScene!.state().running);
+    s = await state(page);
+    expect(s.status).toMatch(/Cancelled/);
+    expect(s.objects).toBe(120);
+    await page.click('#scene-undo');
+    await simulated(page, 120);
+
+    // An edit of the design in the hedgehogs comes back to the scene, which re-simulates.
+    const runs = (await state(page)).runs;
+    const sample = await sampleNear(page, 'force', 0.5, 0.4);
+    await drag(page, sample, 0, -50);
+    await page.waitForFunction(
+      (runs) => {
+        const s = window.__hedgehogScene!.state();
+        return s.step === 'edited design 1' && !s.running && s.runs > runs;
+      },
+      runs,
+      { timeout: 60_000 },
+    );
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -18,6 +18,10 @@ export interface SceneTestHook {
     selected: number | null;
     undo: boolean;
     lastRunMs: number;
+    runs: number;
+    /** The last scene history step's words. */
+    step: string;
+    status: string;
   };
   handleScreen(name: 'centre' | 'size'): { x: number; y: number };
   objectScreen(i: number): { x: number; y: number } | null;
@@ -26,6 +30,8 @@ export interface SceneTestHook {
   seek(t: number): void;
   link(): Promise<string>;
   camera(): { position: number[]; target: number[] };
+  /** Puts the camera at `position` looking at `target` (the README's picture). */
+  aim(position: number[], target: number[]): void;
 }
 
 declare global {
@@ -56,6 +62,9 @@ export function installSceneMode(app: App, share: ShareActions): SceneMode {
         selected: mode.selected,
         undo: mode.doc.canUndo,
         lastRunMs: mode.lastRunMs,
+        runs: mode.runs,
+        step: mode.doc.history().labels[mode.doc.history().cursor],
+        status: document.getElementById('scene-status')?.textContent ?? '',
       }),
       handleScreen: (name) => page(mode.view.handleScreen(name))!,
       objectScreen: (i) => page(mode.view.objectScreen(i)),
@@ -65,6 +74,11 @@ export function installSceneMode(app: App, share: ShareActions): SceneMode {
       },
       seek: (t) => mode.playback.seek(t),
       link: () => mode.linkText(),
+      aim: (position, target) => {
+        mode.view.view.camera.position.fromArray(position);
+        mode.view.controls.target.fromArray(target);
+        mode.view.controls.update();
+      },
       camera: () => ({
         position: mode.view.view.camera.position.toArray(),
         target: mode.view.controls.target.toArray(),

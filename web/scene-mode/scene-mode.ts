@@ -79,6 +79,8 @@ export class SceneMode {
   running = false;
   /** ms of the last run (for the status line and the tests). */
   lastRunMs = 0;
+  /** Runs finished so far. */
+  runs = 0;
   selected: number | null = null;
   /** The scene design the hedgehogs edit (its edits come back to the scene), if any. */
   private linked: { index: number; origin: string } | null = null;
@@ -329,6 +331,7 @@ export class SceneMode {
       });
       if (id !== this.runId) return false;
       this.lastRunMs = performance.now() - started;
+      this.runs += 1;
       this.showRun(run, file);
       const diverged = run.objects.filter((o) => o.trajectory.end === 'diverged').length;
       this.panel.idle(

@@ -11,12 +11,20 @@ import type { Emitter } from '../scene/scene.js';
 import type { SceneFile } from '../scene/scene-document.js';
 import type { Stage } from '../render/stage.js';
 import type { View } from '../render/view.js';
+import { withinTriangles } from './decimate.js';
 import { GustDisplay } from './gust-display.js';
+
+/**
+ * Triangles of all the bodies together that software rendering draws at playback speed
+ * (SwiftShader's cost grows with the triangle count, not the shading: 200 leaves of 720
+ * triangles each draw at ~4 frames/s, of 30 at ~30); a GPU draws the full meshes.
+ */
+const SOFTWARE_TRIANGLE_BUDGET = 6_000;
 
 export const DESIGN_COLOURS = [0xc8731f, 0x3f7fbf, 0x5a9e3a, 0xb0413e, 0x7d5ba6, 0xc9a227];
 /** A handle is under the pointer within this many CSS pixels of its centre. */
 const HANDLE_PICK_PX = 14;
-const STREAKS = 320;
+const STREAKS = 240;
 /** Seconds of motion each streak shows. */
 const STREAK_SECONDS = 0.25;
 
@@ -63,10 +71,13 @@ export class SceneView {
   /** Called with the object clicked (null: empty space). */
   onPick: ((object: number | null) => void) | null = null;
 
+  private readonly software: boolean;
+
   constructor(
     readonly container: HTMLElement,
     stage: Stage,
   ) {
+    this.software = stage.software;
     this.view = stage.createView(container, { background: '#c9d5e2', fov: 45 });
     const scene = this.view.scene;
     scene.fog = new THREE.Fog('#c9d5e2', 20, 60);
@@ -76,7 +87,8 @@ export class SceneView {
     scene.add(sun);
     const ground = new THREE.Mesh(
       new THREE.PlaneGeometry(120, 120),
-      new THREE.MeshStandardMaterial({ color: 0xe4ddcf, roughness: 1 }),
+      // Unlit (no shadows here, so a lit plane would be one colour anyway): the cheapest fill.
+      new THREE.MeshBasicMaterial({ color: 0xd9d2c4 }),
     );
     ground.rotation.x = -Math.PI / 2;
     scene.add(ground);
@@ -229,9 +241,13 @@ export class SceneView {
         pose,
       });
     }
+    // Software rendering: each design's mesh within its share of the triangle budget.
+    const perBody = this.software
+      ? Math.max(12, Math.floor(SOFTWARE_TRIANGLE_BUDGET / Math.max(1, run.objects.length)))
+      : Infinity;
     this.meshes = run.prepared.meshes.map((mesh, j) => {
       const instanced = new THREE.InstancedMesh(
-        geometryOf(mesh),
+        geometryOf(mesh && withinTriangles(mesh, perBody)),
         new THREE.MeshStandardMaterial({
           color: DESIGN_COLOURS[j % DESIGN_COLOURS.length],
           roughness: 0.7,
