@@ -121,6 +121,46 @@ async function editRoundtripMs(page: Page, playing: boolean): Promise<number[]> 
   );
 }
 
+/** Bodies of the scene-mode playback figure (issue 9, targets.md). */
+const SCENE_BODIES = 200;
+
+/**
+ * `scene_play_fps`: the scene mode with the leaf and 200 bodies, simulated on its workers,
+ * then frames drawn one after the other as playback draws them (every instance matrix
+ * written from the falls, the view rendered and read back, so the GPU's work counts):
+ * frames per second, after a warm-up.
+ */
+async function scenePlayFps(
+  browser: Browser,
+  url: string,
+): Promise<{ fps: number; simulateMs: number; drawCalls: number }> {
+  const page = await openLeaf(browser, url);
+  await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+  await page.click('#scene-toggle');
+  await page.click('#scene-add-current');
+  await page.fill('#scene-count', String(SCENE_BODIES));
+  await page.press('#scene-count', 'Enter');
+  await page.waitForFunction(
+    (n) => {
+      const s = window.__hedgehogScene!.state();
+      return !s.running && s.objects === n;
+    },
+    SCENE_BODIES,
+    { timeout: 120_000 },
+  );
+  const figures = await page.evaluate(() => {
+    const hook = window.__hedgehogScene!;
+    hook.pause();
+    hook.seek(3);
+    hook.measurePlayFps(20); // warm-up
+    const fps = hook.measurePlayFps(150);
+    const s = hook.state();
+    return { fps, simulateMs: s.lastRunMs, drawCalls: s.drawCalls };
+  });
+  await page.context().close();
+  return figures;
+}
+
 async function browserFigures(): Promise<Record<string, unknown>> {
   const { server, url } = await buildAndServe();
   const browser = await launchChromium();
@@ -132,6 +172,7 @@ async function browserFigures(): Promise<Record<string, unknown>> {
     await page.keyboard.press('Control+z');
     await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
     const playing = await editRoundtripMs(page, true);
+    const scene = await scenePlayFps(browser, url);
     const machine = await page.evaluate(() => ({
       cores: navigator.hardwareConcurrency,
       userAgent: navigator.userAgent,
@@ -143,6 +184,13 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       ),
       edit_roundtrip_playing_ms: round(median(playing)),
       startup_ms: round(startup.median),
+      scene_play_fps: round(scene.fps),
+      scene_play: {
+        bodies: SCENE_BODIES,
+        draw_calls: scene.drawCalls,
+        simulate_ms: round(scene.simulateMs),
+        note: 'scene mode, leaf, 200 bodies: frames drawn back to back (instances posed, view rendered, read back); simulate_ms: the run on the scene workers',
+      },
       startup_runs_ms: startup.runs.map(round),
       // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
       startup_phases_ms: startup.phases,
