@@ -183,6 +183,57 @@ describe('scene mode', () => {
     await page.close();
   });
 
+  it('saves, opens and autosaves scene files; a bad file is refused with the scene kept', async () => {
+    const { page, errors } = await openEditor(browser, `${url()}?preset=paper`);
+    await page.click('#scene-toggle');
+    await page.click('#scene-add-current');
+    await simulated(page, 40);
+    await page.fill('#scene-count', '12');
+    await page.press('#scene-count', 'Enter');
+    await simulated(page, 12);
+    await page.click('#file-menu > summary');
+    const [saved] = await Promise.all([page.waitForEvent('download'), page.click('#scene-save')]);
+    const text = await readFile(await saved.path(), 'utf8');
+    const file = JSON.parse(text) as { format: string; count: number; designs: unknown[] };
+    expect(file.format).toBe('hedgehog-scene');
+    expect(file.count).toBe(12);
+    expect(file.designs.length).toBe(1);
+
+    // A scene file with a bad key: its path in the message, the scene as it was.
+    const bad = JSON.stringify({
+      ...file,
+      emitter: { shape: 'box', center: [0, 0.1, 0], size: [1, 1, 1] },
+    });
+    await page.setInputFiles('#scene-file-input', {
+      name: 'bad.scene.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(bad),
+    });
+    await page.waitForFunction(() =>
+      /bad\.scene\.json.*emitter: reaches down/.test(window.__hedgehog!.message()),
+    );
+    expect((await state(page)).count).toBe(12);
+    // The saved file opens (as one undo step).
+    await page.setInputFiles('#scene-file-input', {
+      name: 'paper.scene.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(text.replace('"count": 12', '"count": 9')),
+    });
+    await simulated(page, 9);
+    expect((await state(page)).step).toBe('opened paper.scene.json');
+
+    // A reload brings the autosaved scene back.
+    await page.waitForTimeout(800);
+    await page.reload();
+    await page.waitForFunction(() => window.__hedgehog?.ready === true, null, { timeout: 60_000 });
+    await page.waitForFunction(() => window.__hedgehogScene?.state().designs === 1, null, {
+      timeout: 30_000,
+    });
+    expect((await state(page)).count).toBe(9);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   it('says why a corrupt scene link cannot be opened', async () => {
     const { page, errors } = await openEditor(
       browser,
