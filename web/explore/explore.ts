@@ -342,7 +342,8 @@ export class Explore {
       this.app.messages.error('A solve is under way: wait for it or cancel it first.');
       return null;
     }
-    const input = await this.app.client.call('solveInput', {});
+    const input = await this.solveInput('Land here');
+    if (!input) return null;
     const ground = input.design.sim.ground;
     this.marks.setTarget({ x, z }, ground);
     const target = time === undefined ? { x, z } : { x, z, time };
@@ -393,7 +394,8 @@ export class Explore {
       this.app.messages.error('A solve is under way: wait for it or cancel it first.');
       return null;
     }
-    const input = await this.app.client.call('solveInput', {});
+    const input = await this.solveInput(`Follow ${name}`);
+    if (!input) return null;
     const job = this.solver.run('follow', input, { csv, name }, (p) =>
       this.showProgress(p, 'following'),
     );
@@ -458,6 +460,16 @@ export class Explore {
     } catch (error) {
       this.app.messages.error(describeError(error));
       return false;
+    }
+  }
+
+  /** The design at the cursor from the core worker (null, with a message, on a failure). */
+  private async solveInput(what: string): Promise<SolveInput | null> {
+    try {
+      return await this.app.client.call('solveInput', {});
+    } catch (error) {
+      this.app.messages.error(`${what}: ${describeError(error)}. The design is unchanged.`);
+      return null;
     }
   }
 
