@@ -42,8 +42,10 @@ const lastPosition = (frames: number[]) => {
   return { x: frames[o + 1], y: frames[o + 2], z: frames[o + 3] };
 };
 
+/** A screenshot in test-artifacts/; with HEDGEHOG_DOC_IMAGES=1 also README's docs/images/. */
 async function docImage(page: Page, name: string): Promise<void> {
   const path = await screenshot(page, name);
+  if (!process.env.HEDGEHOG_DOC_IMAGES) return;
   await mkdir(join(ROOT, 'docs', 'images'), { recursive: true });
   await copyFile(path, join(ROOT, 'docs', 'images', `${name}.png`));
 }
