@@ -120,7 +120,10 @@ export class SceneView {
     this.controls = new OrbitControls(this.view.camera, this.view.surface);
     this.controls.target.set(0, 1.5, 0);
     this.controls.maxPolarAngle = Math.PI / 2 - 0.02;
-    this.controls.addEventListener('change', () => this.view.markDirty());
+    this.controls.addEventListener('change', () => {
+      this.sizeHandles();
+      this.view.markDirty();
+    });
     this.controls.update();
     this.installPointer();
   }
@@ -184,7 +187,19 @@ export class SceneView {
     this.handles.size.position.set(cx + size.x, cy + size.y, cz + size.z);
     this.handles.size.visible = emitter.shape !== 'point';
     this.gizmo.add(frame, foot, this.handles.centre, this.handles.size);
+    this.sizeHandles();
     this.view.markDirty();
+  }
+
+  /** The handles keep about 7 px of radius on screen whatever the camera's distance. */
+  private sizeHandles(): void {
+    const camera = this.view.camera;
+    const height = Math.max(1, this.view.size().height);
+    const perPixel = (2 * Math.tan((camera.fov * Math.PI) / 360)) / height;
+    for (const handle of Object.values(this.handles)) {
+      const distance = camera.position.distanceTo(handle.position);
+      handle.scale.setScalar((7 * perPixel * distance) / 0.07);
+    }
   }
 
   /** The scene's air: streaks over the region the bodies fall through. */
@@ -295,6 +310,7 @@ export class SceneView {
 
   /** Frames the emitter and where the bodies land. */
   frameAll(): void {
+    this.sizeHandles();
     const box = new THREE.Box3();
     if (this.emitter) box.expandByPoint(new THREE.Vector3(...this.emitter.center));
     for (const p of this.poses) {
