@@ -233,10 +233,12 @@ export class Explore {
     this.overlay.setVisible(on);
     this.ui.variations.setAttribute('aria-pressed', String(on));
     this.ui.controls.hidden = !on;
-    if (on) this.showWholeFall();
-    if (on) this.scheduleEnsemble(0);
-    else {
-      this.ensembleJob?.cancel();
+    if (on) {
+      this.showWholeFall();
+      this.scheduleEnsemble(0);
+    } else {
+      // A round under way is left to finish (ending the worker would end a land or follow
+      // solve queued with it); its answer is not drawn while the view is off.
       this.plots.setEnsemble(null);
     }
   }
