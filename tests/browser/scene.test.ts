@@ -131,8 +131,11 @@ describe('scene mode', () => {
     });
     await settle(page);
     const shot = await screenshot(page, 'scene');
-    await mkdir(join(ROOT, 'docs', 'images'), { recursive: true });
-    await copyFile(shot, join(ROOT, 'docs', 'images', 'scene.png'));
+    // README's picture, only when asked for (HEDGEHOG_DOC_IMAGES=1), as the other tests do.
+    if (process.env.HEDGEHOG_DOC_IMAGES) {
+      await mkdir(join(ROOT, 'docs', 'images'), { recursive: true });
+      await copyFile(shot, join(ROOT, 'docs', 'images', 'scene.png'));
+    }
 
     // Undo gives back the count before.
     await page.click('#scene-undo');
