@@ -4,20 +4,12 @@
 // changes the fall and the numbers under the preview; a rotational-lift scale reads
 // "×1 → ×1.5"; off → on gives the mesh's estimate back; an invalid gust band, a seed of 1.5
 // and a scale beyond the table are refused with a message and change nothing.
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, openEditor, screenshot, settle } from './harness.js';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openEditor, screenshot, settle } from './harness.js';
+import { sharedChromium } from './helpers.js';
 
-let browser: Browser;
-const url = () => inject('editorUrl');
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-});
+const { browser, url } = sharedChromium();
 
 const trajectory = (page: Page) => page.evaluate(() => window.__hedgehog!.trajectory());
 const history = (page: Page) => page.evaluate(() => window.__hedgehog!.history());
@@ -50,7 +42,7 @@ async function seek(page: Page, t: number): Promise<void> {
 
 describe('added mass, rotational lift and gusts in the parameters panel', () => {
   it('are history entries in words that change the fall; bad values change nothing', async () => {
-    const { page, errors } = await openEditor(browser, url());
+    const { page, errors } = await openEditor(browser(), url());
     await page.evaluate(() => window.__hedgehog!.pause());
     const toggle = page.locator('#param-addedMass-on');
     const scale = page.locator('#param-addedMass-scale');

@@ -1,7 +1,23 @@
 // What the editor tests do as an animator would: pick arrows on a hedgehog by their place on
 // screen, drag with the mouse in small steps, and compare arrows before and after.
-import type { Page } from 'playwright-core';
-import { settle } from './harness.js';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, inject } from 'vitest';
+import { launchChromium, settle } from './harness.js';
+
+/**
+ * One Chromium for the tests of a file, launched before them and closed after them:
+ * `browser()` is that browser, `url()` the editor the global set-up serves.
+ */
+export function sharedChromium(): { browser: () => Browser; url: () => string } {
+  let browser: Browser | undefined;
+  beforeAll(async () => {
+    browser = await launchChromium();
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+  return { browser: () => browser!, url: () => inject('editorUrl') };
+}
 
 export type Field = 'force' | 'torque';
 

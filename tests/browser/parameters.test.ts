@@ -1,28 +1,19 @@
 // A typed parameter is an undoable step, as an animator meets it: the drop height typed in the
 // parameters panel changes the fall, is one line of the history list ("drop height … → 5 m"),
 // ctrl+Z gives back the old value and the old fall, and a link made now carries the change.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { decodeLink } from '../../web/share/link.js';
-import { launchChromium, openEditor, screenshot, settle } from './harness.js';
+import { openEditor, screenshot, settle } from './harness.js';
+import { sharedChromium } from './helpers.js';
 
-let browser: Browser;
-const url = () => inject('editorUrl');
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-});
+const { browser, url } = sharedChromium();
 
 /** y of the first frame of the fall shown (frames: t, px, py, pz, …). */
 const startHeight = (frames: number[]) => frames[2];
 
 describe('the parameters panel', () => {
   it('a typed drop height is one undoable step, listed in words and carried by the link', async () => {
-    const { page, errors } = await openEditor(browser, url());
+    const { page, errors } = await openEditor(browser(), url());
     await page.evaluate(() => window.__hedgehog!.pause());
     const input = page.locator('#param-dropHeight-0');
     const oldValue = await input.inputValue();

@@ -6,21 +6,12 @@
 import { copyFile, mkdir, readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { validateBytes } from 'gltf-validator';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, openEditor, ROOT, screenshot, settle } from './harness.js';
-import { drag, sampleNear } from './helpers.js';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openEditor, ROOT, screenshot, settle } from './harness.js';
+import { drag, sampleNear, sharedChromium } from './helpers.js';
 
-let browser: Browser;
-const url = () => inject('editorUrl');
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-});
+const { browser, url } = sharedChromium();
 
 type SceneState = NonNullable<Window['__hedgehogScene']> extends { state(): infer S } ? S : never;
 
@@ -59,7 +50,7 @@ function glbJson(glb: Buffer): {
 
 describe('scene mode', () => {
   it('builds, simulates, plays and exports a scene with the mouse', async () => {
-    const { page, errors } = await openEditor(browser, `${url()}?preset=leaf`);
+    const { page, errors } = await openEditor(browser(), `${url()}?preset=leaf`);
     await page.click('#scene-toggle');
     await page.click('#scene-add-current');
     await simulated(page, 40);
@@ -187,7 +178,7 @@ describe('scene mode', () => {
   });
 
   it('saves, opens and autosaves scene files; a bad file is refused with the scene kept', async () => {
-    const { page, errors } = await openEditor(browser, `${url()}?preset=paper`);
+    const { page, errors } = await openEditor(browser(), `${url()}?preset=paper`);
     await page.click('#scene-toggle');
     await page.click('#scene-add-current');
     await simulated(page, 40);
@@ -239,7 +230,7 @@ describe('scene mode', () => {
 
   it('says why a corrupt scene link cannot be opened', async () => {
     const { page, errors } = await openEditor(
-      browser,
+      browser(),
       `${url()}?preset=leaf#s=h1.AAAA-not-a-scene`,
     );
     await page.waitForFunction(() =>

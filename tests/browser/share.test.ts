@@ -5,22 +5,13 @@
 import { readFile } from 'node:fs/promises';
 import { deflateSync } from 'fflate';
 import { validateBytes } from 'gltf-validator';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { toBase64Url } from '../../web/share/base64url.js';
-import { launchChromium, openEditor, screenshot, settle } from './harness.js';
-import { drag, observe, sampleNear } from './helpers.js';
+import { openEditor, screenshot, settle } from './harness.js';
+import { drag, observe, sampleNear, sharedChromium } from './helpers.js';
 
-let browser: Browser;
-const url = () => inject('editorUrl');
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-});
+const { browser, url } = sharedChromium();
 
 interface DesignFile {
   force: { coefficients: number[][] };
@@ -84,7 +75,7 @@ async function makeEdits(page: Page, count: number): Promise<void> {
 
 describe('share links in the app', () => {
   it('50 edits make a link of at most 8 KB that opens to the same design elsewhere', async () => {
-    const { page, errors } = await openEditor(browser, url());
+    const { page, errors } = await openEditor(browser(), url());
     await page.evaluate(() => window.__hedgehog!.pause());
     await makeEdits(page, 50);
     const before = await observe(page);
@@ -99,7 +90,7 @@ describe('share links in the app', () => {
     console.log(`a 50-edit link: ${link.length} characters`);
     await page.close();
 
-    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
     const fresh = await context.newPage();
     const freshErrors: string[] = [];
     fresh.on('pageerror', (e) => freshErrors.push(String(e)));
@@ -127,7 +118,7 @@ describe('share links in the app', () => {
   });
 
   it('a corrupt link opens the default design with a message', async () => {
-    const { page, errors } = await openEditor(browser, `${url()}#d=h1.dVNdb6Mw-broken`);
+    const { page, errors } = await openEditor(browser(), `${url()}#d=h1.dVNdb6Mw-broken`);
     const message = await page.evaluate(() => window.__hedgehog!.message());
     expect(message).toMatch(/^This link cannot be opened: /);
     expect((await observe(page)).entries).toBe(0);
@@ -144,7 +135,7 @@ describe('share links in the app', () => {
       history: [],
     });
     const hostile = 'h1.' + toBase64Url(deflateSync(new TextEncoder().encode(payload)));
-    const { page } = await openEditor(browser, `${url()}#d=${hostile}`);
+    const { page } = await openEditor(browser(), `${url()}#d=${hostile}`);
     expect(await page.evaluate(() => window.__hedgehog!.message())).toMatch(/markup/);
     expect(await page.evaluate(() => (window as { __pwned?: number }).__pwned)).toBeUndefined();
     expect(await page.evaluate(() => document.querySelectorAll('img').length)).toBe(0);
@@ -154,7 +145,7 @@ describe('share links in the app', () => {
 
 describe('autosave', () => {
   it('a tab closed mid-drag comes back at the last finished edit with its history', async () => {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
     await page.goto(url());
     await waitReady(page);
@@ -192,7 +183,7 @@ describe('autosave', () => {
 
 describe('files', () => {
   it('saves, opens and exports; a bad file leaves the design as it was', async () => {
-    const { page, errors } = await openEditor(browser, `${url()}?preset=paper`);
+    const { page, errors } = await openEditor(browser(), `${url()}?preset=paper`);
     await page.evaluate(() => window.__hedgehog!.pause());
     await makeEdits(page, 2);
     const saved = await download(page, '#save-file');
