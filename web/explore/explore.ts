@@ -23,6 +23,7 @@ import type {
 } from './solve-protocol.js';
 import { groundPoint, SteerMarks } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
+import { download } from '../ui/download.js';
 
 export const ENSEMBLE_COUNT = 32;
 /** ms after the last change before the worlds are worked out again. */
@@ -50,15 +51,6 @@ function element<K extends keyof HTMLElementTagNameMap>(
   Object.assign(e, rest);
   if (dataset) Object.assign(e.dataset, dataset);
   return e;
-}
-
-function download(name: string, blob: Blob): void {
-  const url = URL.createObjectURL(blob);
-  const a = element('a', { href: url, download: name });
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
 export class Explore {

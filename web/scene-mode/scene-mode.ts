@@ -31,6 +31,7 @@ import type { ShareActions } from '../ui/share-actions.js';
 import { ScenePanel, valueAtPath } from './scene-panel.js';
 import { SceneCancelled, ScenePool } from './scene-pool.js';
 import { SceneView } from './scene-view.js';
+import { download, fileStem } from '../ui/download.js';
 
 /** Where the scene is autosaved (its link). */
 export const SCENE_AUTOSAVE_KEY = 'hedgehog.scene.v1';
@@ -423,7 +424,7 @@ export class SceneMode {
   async exportScene(kind: 'glb' | 'json' | 'csv'): Promise<void> {
     const run = await this.currentRun();
     if (!run) return;
-    const stem = fileStem(this.doc.committed.name);
+    const stem = fileStem(this.doc.committed.name, 'scene');
     try {
       if (kind === 'glb') download(`${stem}.glb`, sceneResultGlb(run), 'model/gltf-binary');
       else if (kind === 'json')
@@ -436,7 +437,7 @@ export class SceneMode {
 
   saveScene(): void {
     download(
-      `${fileStem(this.doc.committed.name)}.scene.json`,
+      `${fileStem(this.doc.committed.name, 'scene')}.scene.json`,
       sceneFileJson(this.doc.committed),
       'application/json',
     );
@@ -731,21 +732,4 @@ export class SceneMode {
     }
     return frames / ((performance.now() - start) / 1000);
   }
-}
-
-function fileStem(name: string): string {
-  const stem = name.replace(/[^\w.-]+/g, '-').replace(/^-+|-+$/g, '');
-  return stem.slice(0, 80) || 'scene';
-}
-
-function download(name: string, data: string | Uint8Array, type: string): void {
-  const part = typeof data === 'string' ? data : (data.slice().buffer as ArrayBuffer);
-  const url = URL.createObjectURL(new Blob([part], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }

@@ -23,6 +23,7 @@ import {
 import type { App } from './app.js';
 import { askMeshImportOptions } from './mesh-import-dialog.js';
 import { describeError } from './messages.js';
+import { download, fileStem } from './download.js';
 
 /** Where the last finished edit is kept (a version-1 link and the time it was saved). */
 export const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
@@ -272,7 +273,11 @@ export class ShareActions {
   async saveDesign(): Promise<void> {
     try {
       const { design } = await this.app.client.getDesign();
-      download(`${fileStem(design.name)}.hedgehog.json`, designToJson(design), 'application/json');
+      download(
+        `${fileStem(design.name, 'design')}.hedgehog.json`,
+        designToJson(design),
+        'application/json',
+      );
     } catch (error) {
       this.app.messages.error(`The design could not be saved: ${describeError(error)}`);
     }
@@ -294,7 +299,7 @@ export class ShareActions {
   exportTrajectory(kind: 'csv' | 'json' | 'glb'): void {
     const trajectory = this.trajectory();
     if (!trajectory) return;
-    const stem = fileStem(this.app.snapshot?.name ?? 'design');
+    const stem = fileStem(this.app.snapshot?.name ?? 'design', 'design');
     try {
       if (kind === 'csv') download(`${stem}.csv`, trajectoryToCsv(trajectory), 'text/csv');
       else if (kind === 'json') {
@@ -416,21 +421,4 @@ function savedMesh(): SavedMesh | null {
   } catch {
     return null;
   }
-}
-
-function fileStem(name: string): string {
-  const stem = name.replace(/[^\w.-]+/g, '-').replace(/^-+|-+$/g, '');
-  return stem.slice(0, 80) || 'design';
-}
-
-function download(name: string, data: string | Uint8Array, type: string): void {
-  const part = typeof data === 'string' ? data : (data.slice().buffer as ArrayBuffer);
-  const url = URL.createObjectURL(new Blob([part], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
