@@ -7,12 +7,12 @@ import { publicAssets } from '../../web/cli/io.js';
 import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
 import type { Design, HistoryEntry } from '../../web/design/types.js';
-import { applyEdit } from '../../web/engine/design-document.js';
 import { seededRandom } from '../../web/engine/perturb.js';
 import { flat, relativeError } from '../../web/engine/fields.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
 import { decodeLink, encodeLink, linkUrl } from '../../web/share/link.js';
 import { linkOfDesign, restoreLink } from '../../web/share/restore.js';
+import { edited, footprint, round } from '../support/brush-strokes.js';
 
 let core: HedgehogCore;
 let leaf: Design;
@@ -21,8 +21,6 @@ beforeAll(async () => {
   leaf = await buildPreset(core, publicAssets, 'leaf');
 });
 
-const round = (x: number, p: number) => Math.round(x * p) / p;
-
 /**
  * `count` strokes as the editor makes them: the arrows within a brush of 0.35 rad about a
  * random direction, weights (1 - s²)² rounded to 1e-4, parameters rounded as tools.ts does.
@@ -30,24 +28,9 @@ const round = (x: number, p: number) => Math.round(x * p) / p;
 function brushStrokes(core: HedgehogCore, count: number, seed = 7): HistoryEntry[] {
   const dirs = core.samples(500);
   const next = seededRandom(seed);
-  const radius = 2 * Math.sin(0.35 / 2);
   const out: HistoryEntry[] = [];
   while (out.length < count) {
-    const z = 2 * next() - 1;
-    const phi = 2 * Math.PI * next();
-    const r = Math.sqrt(1 - z * z);
-    const c = [r * Math.cos(phi), r * Math.sin(phi), z];
-    const indices: number[] = [];
-    const weights: number[] = [];
-    for (let i = 0; i < 500; i++) {
-      const d = Math.hypot(dirs[3 * i] - c[0], dirs[3 * i + 1] - c[1], dirs[3 * i + 2] - c[2]);
-      const s = d / radius;
-      const w = s >= 1 ? 0 : (1 - s * s) ** 2;
-      if (w >= 0.01) {
-        indices.push(i);
-        weights.push(round(w, 1e4));
-      }
-    }
+    const { centre: c, indices, weights } = footprint(dirs, next);
     if (indices.length === 0) continue;
     const field = next() < 0.6 ? 'force' : 'torque';
     const kind = out.length % 5;
@@ -73,13 +56,9 @@ function brushStrokes(core: HedgehogCore, count: number, seed = 7): HistoryEntry
   return out;
 }
 
-function edited(design: Design, entries: HistoryEntry[]): Design {
-  return entries.reduce((d, e) => applyEdit(core, d, { ...e, lambda: d.lambda }), design);
-}
-
 describe('share links over the core', () => {
   it('a 50-edit leaf fits in 8 KB and opens to the same coefficients and history', async () => {
-    const design = edited(leaf, brushStrokes(core, 50));
+    const design = edited(core, leaf, brushStrokes(core, 50));
     const link = await linkOfDesign(core, publicAssets, design);
     const url = linkUrl('https://example.org/hedgehog/', link);
     expect(url.length).toBeLessThanOrEqual(8 * 1024);
@@ -102,14 +81,14 @@ describe('share links over the core', () => {
   });
 
   it('keeps undone entries and the cursor', async () => {
-    const design = edited(leaf, brushStrokes(core, 6, 3));
+    const design = edited(core, leaf, brushStrokes(core, 6, 3));
     const link = await linkOfDesign(core, publicAssets, design, { cursor: 4 });
     const decoded = decodeLink(link);
     if (!decoded.ok) throw new Error(decoded.message);
     const restored = await restoreLink(core, publicAssets, decoded.content);
     expect(restored.cursor).toBe(4);
     expect(restored.entries).toEqual(design.history);
-    const atFour = edited(leaf, design.history.slice(0, 4));
+    const atFour = edited(core, leaf, design.history.slice(0, 4));
     const err = relativeError(
       flat(restored.design.force.coefficients),
       flat(atFour.force.coefficients),
@@ -118,14 +97,14 @@ describe('share links over the core', () => {
   });
 
   it('a design whose origin is not a preset carries its origin', async () => {
-    const changed = edited(leaf, brushStrokes(core, 3, 11));
+    const changed = edited(core, leaf, brushStrokes(core, 3, 11));
     // Its edited fields become the origin of a new design (as a design file might say).
     const design: Design = {
       ...changed,
       origin: { force: changed.force.coefficients, torque: changed.torque.coefficients },
       history: [],
     };
-    const after = edited(design, brushStrokes(core, 5, 12));
+    const after = edited(core, design, brushStrokes(core, 5, 12));
     const link = await linkOfDesign(core, publicAssets, after);
     const decoded = decodeLink(link);
     if (!decoded.ok) throw new Error(decoded.message);
@@ -140,7 +119,7 @@ describe('share links over the core', () => {
   });
 
   it('a link whose preset has changed still opens, with a warning', async () => {
-    const design = edited(leaf, brushStrokes(core, 2, 5));
+    const design = edited(core, leaf, brushStrokes(core, 2, 5));
     const link = encodeLink(design, {
       presetOrigin: { name: 'leaf', fingerprint: '0123456789abcdef' },
     });

@@ -6,8 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { publicAssets } from '../../web/cli/io.js';
 import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
-import type { Design, HistoryEntry } from '../../web/design/types.js';
-import { applyEdit } from '../../web/engine/design-document.js';
+import type { HistoryEntry } from '../../web/design/types.js';
 import { flat, relativeError } from '../../web/engine/fields.js';
 import { seededRandom } from '../../web/engine/perturb.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
@@ -15,35 +14,20 @@ import { defaultSceneFile } from '../../web/scene/scene-document.js';
 import { decodeLink } from '../../web/share/link.js';
 import { presetOrigin, restoreLink } from '../../web/share/restore.js';
 import { decodeSceneLink, encodeSceneLink, sceneLinkUrl } from '../../web/share/scene-link.js';
+import { edited, footprint, round } from '../support/brush-strokes.js';
 
 let core: HedgehogCore;
 beforeAll(async () => {
   core = await loadCore();
 });
 
-const round = (x: number, p: number) => Math.round(x * p) / p;
-
 /** `count` brush strokes (scale, rotate, smooth) on random brush footprints of 0.35 rad. */
 function strokes(count: number, seed: number): HistoryEntry[] {
   const dirs = core.samples(500);
   const next = seededRandom(seed);
-  const radius = 2 * Math.sin(0.35 / 2);
   const out: HistoryEntry[] = [];
   while (out.length < count) {
-    const z = 2 * next() - 1;
-    const phi = 2 * Math.PI * next();
-    const r = Math.sqrt(1 - z * z);
-    const c = [r * Math.cos(phi), r * Math.sin(phi), z];
-    const indices: number[] = [];
-    const weights: number[] = [];
-    for (let i = 0; i < 500; i++) {
-      const d = Math.hypot(dirs[3 * i] - c[0], dirs[3 * i + 1] - c[1], dirs[3 * i + 2] - c[2]);
-      const s = d / radius;
-      if (s < 1 && (1 - s * s) ** 2 >= 0.01) {
-        indices.push(i);
-        weights.push(round((1 - s * s) ** 2, 1e4));
-      }
-    }
+    const { indices, weights } = footprint(dirs, next);
     if (indices.length === 0) continue;
     const field = next() < 0.6 ? 'force' : 'torque';
     const base = { field, indices, weights } as const;
@@ -56,15 +40,11 @@ function strokes(count: number, seed: number): HistoryEntry[] {
   return out;
 }
 
-function edited(design: Design, entries: HistoryEntry[]): Design {
-  return entries.reduce((d, e) => applyEdit(core, d, { ...e, lambda: d.lambda }), design);
-}
-
 describe('scene links over the core', () => {
   it('two designs of 20 edits each fit in 16 KB and restore exactly', async () => {
     const designs = [
-      edited(await buildPreset(core, publicAssets, 'leaf'), strokes(20, 11)),
-      edited(await buildPreset(core, publicAssets, 'paper'), strokes(20, 12)),
+      edited(core, await buildPreset(core, publicAssets, 'leaf'), strokes(20, 11)),
+      edited(core, await buildPreset(core, publicAssets, 'paper'), strokes(20, 12)),
     ];
     const origins = await Promise.all(
       ['leaf', 'paper'].map(
