@@ -3,6 +3,7 @@
 // presets/rotational_lift.h). Bad input is refused with HH_BAD_ARGUMENT and a message;
 // nothing is written on failure.
 #include "bindings/api_errors.h"
+#include "bindings/mesh_args.h"
 #include "bindings/param_checks.h"
 #include "presets/added_mass.h"
 #include "presets/rotational_lift.h"
@@ -10,14 +11,6 @@
 using namespace hedgehog;
 
 namespace {
-MeshView view(const double* vertices, int n_vertices, const int* triangles, int n_tris) {
-  MeshView mesh;
-  mesh.vertices = vertices;
-  mesh.n_vertices = n_vertices;
-  mesh.triangles = triangles;
-  mesh.n_tris = n_tris;
-  return mesh;
-}
 
 void write(const Eigen::Matrix3d& m, double* out) {
   for (int i = 0; i < 3; ++i)
@@ -38,7 +31,8 @@ int hh_added_mass(const double* vertices, int n_vertices, const int* triangles, 
                                      ", " + number_text(air.max) + "] " + air.unit);
   AddedMass added;
   const std::string error =
-      mesh_added_mass(view(vertices, n_vertices, triangles, n_tris), thin != 0, density, added);
+      mesh_added_mass(mesh_args(vertices, n_vertices, triangles, n_tris), thin != 0, density,
+                      added);
   if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
   write(added.translational, A_out);
   write(added.rotational, B_out);
@@ -50,7 +44,7 @@ int hh_rotational_lift(const double* vertices, int n_vertices, const int* triang
   if (!c_out) return fail(HH_BAD_ARGUMENT, "null output array");
   Eigen::Vector3d c;
   const std::string error =
-      mesh_rotational_lift(view(vertices, n_vertices, triangles, n_tris), c);
+      mesh_rotational_lift(mesh_args(vertices, n_vertices, triangles, n_tris), c);
   if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
   for (int i = 0; i < 3; ++i) c_out[i] = c[i];
   return HH_OK;

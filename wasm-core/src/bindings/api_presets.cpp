@@ -5,21 +5,11 @@
 #include <vector>
 
 #include "bindings/api_errors.h"
+#include "bindings/mesh_args.h"
 #include "presets/face_model.h"
 #include "presets/mass_properties.h"
 
 using namespace hedgehog;
-
-namespace {
-MeshView view(const double* vertices, int n_vertices, const int* triangles, int n_tris) {
-  MeshView mesh;
-  mesh.vertices = vertices;
-  mesh.n_vertices = n_vertices;
-  mesh.triangles = triangles;
-  mesh.n_tris = n_tris;
-  return mesh;
-}
-}  // namespace
 
 extern "C" {
 
@@ -29,7 +19,8 @@ int hh_mass_properties(const double* vertices, int n_vertices, const int* triang
   if (!mass || !com || !inertia) return fail(HH_BAD_ARGUMENT, "null output array");
   MassProperties props;
   const std::string error =
-      mass_properties(view(vertices, n_vertices, triangles, n_tris), thin != 0, density, props);
+      mass_properties(mesh_args(vertices, n_vertices, triangles, n_tris), thin != 0, density,
+                      props);
   if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
   *mass = props.mass;
   for (int i = 0; i < 3; ++i) {
@@ -46,7 +37,7 @@ int hh_sample_mesh_fields(const double* vertices, int n_vertices, const int* tri
   if (samples < 1 || samples > 100000) return fail(HH_BAD_ARGUMENT, "samples must be in 1..100000");
   // Computed into scratch first so that a failure writes nothing.
   std::vector<double> f(3 * std::size_t(samples)), t(3 * std::size_t(samples)), c(3);
-  const std::string error = sample_mesh_fields(view(vertices, n_vertices, triangles, n_tris),
+  const std::string error = sample_mesh_fields(mesh_args(vertices, n_vertices, triangles, n_tris),
                                                closed != 0, samples, f.data(), t.data(),
                                                c.data());
   if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
