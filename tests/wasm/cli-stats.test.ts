@@ -66,23 +66,22 @@ describe('hedgehog ensemble', () => {
     radius_90: number;
     landing_time: { min: number; median: number; max: number };
   };
+  const ensembleArgs = [
+    'ensemble',
+    file('leaf.json'),
+    '--count',
+    '12',
+    '--seed',
+    '5',
+    '--tilt',
+    '15',
+    '--spin',
+    '2',
+    '--throw',
+    '0.3',
+  ];
   beforeAll(() => {
-    ensemble = json(
-      hedgehog(
-        'ensemble',
-        file('leaf.json'),
-        '--count',
-        '12',
-        '--seed',
-        '5',
-        '--tilt',
-        '15',
-        '--spin',
-        '2',
-        '--throw',
-        '0.3',
-      ),
-    );
+    ensemble = json(hedgehog(...ensembleArgs));
   });
 
   it('member 0 is the design’s own fall', () => {
@@ -102,20 +101,7 @@ describe('hedgehog ensemble', () => {
   });
 
   it('is deterministic for a seed; another seed gives other starts', () => {
-    const args = [
-      'ensemble',
-      file('leaf.json'),
-      '--count',
-      '12',
-      '--seed',
-      '5',
-      '--tilt',
-      '15',
-      '--spin',
-      '2',
-      '--throw',
-      '0.3',
-    ];
+    const args = [...ensembleArgs];
     expect(json(hedgehog(...args))).toEqual(ensemble);
     args[5] = '6';
     const other = json(hedgehog(...args));

@@ -12,6 +12,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { publicAssets } from '../../web/cli/io.js';
 import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
+import { framesToFlat } from '../../web/design/trajectory.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
 import type { Design } from '../../web/design/types.js';
 import { parseDesign } from '../../web/design/validate.js';
@@ -67,23 +68,10 @@ async function run(overrides: Record<string, unknown> = {}): Promise<SceneRun> {
 /** Largest difference between two runs' frames, relative to max(1, |value|). */
 function frameDifference(a: Trajectory['frames'], b: Trajectory['frames']): number {
   expect(a.length).toBe(b.length);
+  const va = framesToFlat(a);
+  const vb = framesToFlat(b);
   let worst = 0;
-  a.forEach((fa, i) => {
-    const fb = b[i];
-    const values = (f: typeof fa) => [
-      f.t,
-      ...f.position,
-      ...f.orientation,
-      ...f.velocity,
-      ...f.angularVelocity,
-      ...f.windDirection,
-      ...f.force,
-      ...f.torque,
-    ];
-    const va = values(fa);
-    const vb = values(fb);
-    va.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - vb[k]) / Math.max(1, Math.abs(x)))));
-  });
+  va.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - vb[k]) / Math.max(1, Math.abs(x)))));
   return worst;
 }
 
