@@ -7,11 +7,12 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
-import type { Design, Quat, Vec3 } from '../../web/design/types.js';
+import type { Design } from '../../web/design/types.js';
 import { publicAssets } from '../../web/cli/io.js';
 import { contactVertices } from '../../web/engine/body-mesh.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
+import { rotate } from '../support/quaternion.js';
 
 let core: HedgehogCore;
 let seed: Design;
@@ -23,20 +24,6 @@ beforeAll(async () => {
     contactVertices: await contactVertices(core, publicAssets, seed),
   });
 });
-
-/** v rotated by the unit quaternion q = [x, y, z, w] (body to world). */
-function rotate(q: Quat, v: Vec3): Vec3 {
-  const [x, y, z, w] = q;
-  const [a, b, c] = v;
-  const tx = 2 * (y * c - z * b);
-  const ty = 2 * (z * a - x * c);
-  const tz = 2 * (x * b - y * a);
-  return [
-    a + w * tx + (y * tz - z * ty),
-    b + w * ty + (z * tx - x * tz),
-    c + w * tz + (x * ty - y * tx),
-  ];
-}
 
 const degrees = (radians: number) => (radians * 180) / Math.PI;
 

@@ -11,13 +11,14 @@ import { loadCore } from '../../web/core/load-node.js';
 import { motionStats } from '../../web/design/stats.js';
 import type { MotionStats } from '../../web/design/stats.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
-import type { Design, Quat, Vec3 } from '../../web/design/types.js';
+import type { Design, Vec3 } from '../../web/design/types.js';
 import { publicAssets } from '../../web/cli/io.js';
 import { contactVertices } from '../../web/engine/body-mesh.js';
 import { runEnsemble } from '../../web/engine/ensemble-run.js';
 import { buildPreset, PRESET_NAMES } from '../../web/engine/preset-library.js';
 import type { PresetName } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
+import { rotate } from '../support/quaternion.js';
 
 interface Fall {
   design: Design;
@@ -39,20 +40,6 @@ beforeAll(async () => {
 });
 
 const fall = (name: PresetName) => falls.get(name)!;
-
-/** v rotated by the unit quaternion q = [x, y, z, w] (body to world). */
-function rotate(q: Quat, v: Vec3): Vec3 {
-  const [x, y, z, w] = q;
-  const [a, b, c] = v;
-  const tx = 2 * (y * c - z * b);
-  const ty = 2 * (z * a - x * c);
-  const tz = 2 * (x * b - y * a);
-  return [
-    a + w * tx + (y * tz - z * ty),
-    b + w * ty + (z * tx - x * tz),
-    c + w * tz + (x * ty - y * tx),
-  ];
-}
 
 /** Net turns ∫ ω_a dt / 2π about each body axis (trapezoid over the frames). */
 function turnsPerAxis(trajectory: Trajectory): Vec3 {
