@@ -2,7 +2,7 @@
 // one history entry, undo/redo/jump give back exactly the arrows and fall of each state.
 import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
-import { beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 
 import { loadCore, packageRoot } from '../../web/core/load-node.js';
 import type { HistoryEntry } from '../../web/design/types.js';
@@ -108,5 +108,48 @@ describe('design session', () => {
     expect(fall.length).toBe(edited.trajectory.frames.length);
     expect(relativeError(fall, edited.trajectory.frames)).toBeLessThan(1e-9);
     expect(other.redo().arrows.torque).toEqual(session.redo().arrows.torque);
+  });
+});
+
+describe('a stroke committed after its last preview', () => {
+  it('promotes the preview: no fit or simulation again, the same design as a fresh commit', async () => {
+    const core = await loadCore();
+    const promoting = new DesignSession(core, assets);
+    await promoting.loadPreset('leaf');
+    const stroke = [scale([30, 31, 32], 1.3), scale([30, 31, 32], 1.7)];
+    for (const entry of stroke) promoting.applyEdit(entry, true, scale([33, 34], 0.9));
+    const fitter = vi.spyOn(core, 'fitter');
+    const simulate = vi.spyOn(core, 'simulate');
+    const committed = promoting.applyEdit(stroke[1], false, scale([33, 34], 0.9));
+    expect(fitter).not.toHaveBeenCalled();
+    expect(simulate).not.toHaveBeenCalled();
+    fitter.mockRestore();
+    simulate.mockRestore();
+
+    const fresh = new DesignSession(await loadCore(), assets);
+    await fresh.loadPreset('leaf');
+    const direct = fresh.applyEdit(stroke[1], false, scale([33, 34], 0.9));
+    expect(promoting.getDesign(true)).toEqual(fresh.getDesign(true));
+    expect(committed.arrows).toEqual(direct.arrows);
+    expect(committed.trajectory).toEqual(direct.trajectory);
+    expect(committed.history).toEqual(direct.history);
+  });
+
+  it('fits again where the entries differ from the last preview or the cursor moved', async () => {
+    const core = await loadCore();
+    const other = new DesignSession(core, assets);
+    await other.loadPreset('leaf');
+    other.applyEdit(scale([5], 1.2), false);
+    other.applyEdit(scale([6], 1.4), true);
+    const simulate = vi.spyOn(core, 'simulate');
+    other.applyEdit(scale([6], 1.5), false);
+    expect(simulate).toHaveBeenCalledTimes(1);
+    other.applyEdit(scale([8], 1.4), true);
+    other.undo();
+    simulate.mockClear();
+    const after = other.applyEdit(scale([8], 1.4), false);
+    expect(simulate).toHaveBeenCalledTimes(1);
+    expect(after.history.cursor).toBe(2);
+    simulate.mockRestore();
   });
 });

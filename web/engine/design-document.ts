@@ -43,6 +43,32 @@ function fitOf(state: ParamState): FitChoice {
   return { lambda: state.lambda as number, prior: state['fit.prior'] as FitPrior };
 }
 
+/** Entries made at the cursor's state: the entries, and the parameters and fields after each. */
+interface Made {
+  entries: HistoryEntry[];
+  params: ParamState[];
+  fields: DesignFields[];
+}
+
+/** Deep equality of plain data, numbers by Object.is (−0 is not 0): a preview's input again. */
+function sameValue(a: unknown, b: unknown): boolean {
+  if (typeof a === 'number' || typeof b === 'number') return Object.is(a, b);
+  if (a === b) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
+  if (Array.isArray(a) !== Array.isArray(b) || ArrayBuffer.isView(a) !== ArrayBuffer.isView(b)) {
+    return false;
+  }
+  if (Object.getPrototypeOf(a) !== Object.getPrototypeOf(b)) return false;
+  const keysA = Object.keys(a);
+  const keysB = Object.keys(b);
+  if (keysA.length !== keysB.length) return false;
+  const recordB = b as Record<string, unknown>;
+  return keysA.every(
+    (key) =>
+      Object.hasOwn(recordB, key) && sameValue((a as Record<string, unknown>)[key], recordB[key]),
+  );
+}
+
 export class DesignDocument {
   /** The design as opened, without its history; its parameters and fields come from the states. */
   private readonly base: Design;
@@ -53,6 +79,15 @@ export class DesignDocument {
   /** fields[i]: both fields after the first i entries (sparse beyond MAX_CACHED_STATES). */
   private fields: (DesignFields | undefined)[];
   private falls: (SimulationResult | undefined)[] = [];
+  /**
+   * The last preview (its input, what it made and, once simulated, its fall), while the
+   * cursor's state is the one it was made at: a commit of the same input promotes it.
+   */
+  private previewed: {
+    input: readonly unknown[];
+    made: Made;
+    fall?: SimulationResult;
+  } | null = null;
   /** The body's mesh (body frame, scaled by body.meshScale): drawn and touching the ground. */
   readonly mesh: TriangleMesh | null;
 
@@ -219,15 +254,35 @@ export class DesignDocument {
    */
   preview(input: readonly unknown[]): { fields: DesignFields; params: ParamState } {
     const made = this.make(input);
+    this.previewed = { input: structuredClone(input), made };
     return {
       fields: made.fields[made.fields.length - 1],
       params: made.params[made.params.length - 1],
     };
   }
 
-  /** Commits entries at the cursor (the undone ones after it are dropped). Returns them. */
+  /**
+   * The fall of the last preview, simulated once (a commit of the same input keeps it as
+   * the new state's).
+   */
+  previewFall(): SimulationResult {
+    const previewed = this.previewed;
+    if (!previewed) throw new InputError('no preview to simulate');
+    const { fields, params } = previewed.made;
+    previewed.fall ??= this.simulate(fields[fields.length - 1], params[params.length - 1]);
+    return previewed.fall;
+  }
+
+  /**
+   * Commits entries at the cursor (the undone ones after it are dropped). Returns them. Where
+   * the input is the last preview's and nothing changed since, that preview's fields and fall
+   * are taken as they are (no fit, no simulation again).
+   */
   commit(input: readonly unknown[]): HistoryEntry[] {
-    const made = this.make(input);
+    const previewed = this.previewed;
+    this.previewed = null;
+    const promoted = previewed !== null && sameValue(previewed.input, input);
+    const made = promoted ? previewed.made : this.make(input);
     if (made.entries.length === 0) return [];
     this.entries.splice(this.cursorAt);
     this.params.splice(this.cursorAt + 1);
@@ -239,6 +294,7 @@ export class DesignDocument {
       this.params[this.cursorAt] = made.params[k + 1];
       this.fields[this.cursorAt] = made.fields[k + 1];
     });
+    if (promoted && previewed.fall) this.falls[this.cursorAt] = previewed.fall;
     this.thinCache();
     return structuredClone(made.entries);
   }
@@ -255,6 +311,7 @@ export class DesignDocument {
   /** Moves the cursor to `index` entries applied (0: the origin), keeping every entry. */
   jumpTo(index: number): number {
     this.cursorAt = this.checkedIndex(index);
+    this.previewed = null;
     return this.cursorAt;
   }
 
@@ -301,7 +358,7 @@ export class DesignDocument {
     };
   }
 
-  private make(input: readonly unknown[]) {
+  private make(input: readonly unknown[]): Made {
     const entries: HistoryEntry[] = [];
     const params: ParamState[] = [this.paramsAt()];
     const fields: DesignFields[] = [this.fieldsAt()];

@@ -107,7 +107,8 @@ export class DesignSession {
    * One change from the cursor's state: a field edit (with `mirror`, its mirrored copy: one
    * undo step) or a params entry. A preview is not kept: the next preview or the commit starts
    * from the same state again, so a stroke or a slider's drag is one step however many moves
-   * it had.
+   * it had. A commit of the last preview's entries, nothing changed since, takes that preview's
+   * fields and fall as they are (the document promotes it: no fit or simulation again).
    */
   applyEdit(input: HistoryEntry, preview: boolean, mirror?: HistoryEntry): Snapshot {
     const document = this.current();
@@ -216,7 +217,7 @@ export class DesignSession {
     const document = this.current();
     const params = previewed?.params ?? document.paramsAt();
     const fields = previewed?.fields ?? document.fieldsAt();
-    const fall = previewed ? document.simulate(fields, params) : document.fallAt();
+    const fall = previewed ? document.previewFall() : document.fallAt();
     this.revision += 1;
     return {
       revision: this.revision,
