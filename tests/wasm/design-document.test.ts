@@ -141,7 +141,8 @@ describe('the worker’s session', () => {
     for (const y of [3, 3.5, 4]) {
       const preview = session.setParams(height(y), true);
       expect(preview.preview).toBe(true);
-      expect(preview.history.entries).toHaveLength(0);
+      expect(preview).not.toHaveProperty('history');
+      expect(preview.arrows).toEqual({});
       expect(preview.trajectory.frames[2]).toBeCloseTo(y, 12);
     }
     const committed = session.setParams(height(4));

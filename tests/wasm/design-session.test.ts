@@ -9,7 +9,7 @@ import type { HistoryEntry } from '../../web/design/types.js';
 import type { AssetSource } from '../../web/engine/preset-library.js';
 import { relativeError } from '../../web/engine/fields.js';
 import { DesignSession } from '../../web/worker/design-session.js';
-import type { Snapshot } from '../../web/worker/protocol.js';
+import type { PreviewSnapshot, Snapshot } from '../../web/worker/protocol.js';
 
 /** public/ as shipped, with a stand-in leaf spec where the preset file is not there yet. */
 const assets: AssetSource = {
@@ -49,14 +49,15 @@ describe('design session', () => {
   it('a preview changes the arrows and the fall but is not committed', () => {
     const preview = session.applyEdit(scale([10, 11, 12], 2), true);
     expect(preview.preview).toBe(true);
-    expect(preview.history.cursor).toBe(0);
+    expect(preview).not.toHaveProperty('history');
+    expect(preview.arrows.torque).toBeUndefined();
     expect(preview.arrows.force).not.toEqual(start.arrows.force);
     expect(preview.trajectory.frames).not.toEqual(start.trajectory.frames);
     expect(session.cancelPreview().arrows.force).toEqual(start.arrows.force);
   });
 
   it('a stroke of many previews commits as one entry equal to the last preview', () => {
-    let last: Snapshot | null = null;
+    let last: PreviewSnapshot | null = null;
     for (const f of [1.1, 1.4, 1.8, 2.5]) last = session.applyEdit(scale([40, 41, 42], f), true);
     const committed = session.applyEdit(scale([40, 41, 42], 2.5), false);
     expect(committed.history.entries).toHaveLength(1);

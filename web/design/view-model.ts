@@ -56,6 +56,24 @@ export interface Snapshot {
   params: ParameterView;
 }
 
+/**
+ * The answer to a preview (a stroke or a drag under way): only what a preview changes — the
+ * arrows of the fields its entries edit (none for a params entry), the fall and the
+ * parameters. The history and the name are the last full snapshot's.
+ */
+export interface PreviewSnapshot {
+  revision: number;
+  preview: true;
+  arrows: Partial<FieldArrows>;
+  trajectory: PackedTrajectory;
+  params: ParameterView;
+}
+
+/** A preview's answer put on the last full snapshot: what the views show meanwhile. */
+export function withPreview(last: Snapshot, preview: PreviewSnapshot): Snapshot {
+  return { ...last, ...preview, arrows: { ...last.arrows, ...preview.arrows } };
+}
+
 /** What loading a design adds to a snapshot: the sample directions and the body. */
 export interface Loaded {
   snapshot: Snapshot;

@@ -17,7 +17,8 @@ import { SharedBody } from '../render/body-geometry.js';
 import { Stage } from '../render/stage.js';
 import type { View } from '../render/view.js';
 import type { CoreClient } from '../worker/client.js';
-import type { Loaded, Snapshot } from '../design/view-model.js';
+import type { Loaded, PreviewSnapshot, Snapshot } from '../design/view-model.js';
+import { withPreview } from '../design/view-model.js';
 import { HistoryList } from './history-list.js';
 import { describeError, Messages } from './messages.js';
 import type { ParamSet } from './parameters-panel.js';
@@ -339,8 +340,16 @@ export class App {
     );
   }
 
-  private apply(snapshot: Snapshot): void {
-    if (this.snapshot && snapshot.revision < this.snapshot.revision) return;
+  /** Shows a worker answer; a preview's (only what it changes) on the last full snapshot. */
+  private apply(answer: Snapshot | PreviewSnapshot): void {
+    if (this.snapshot && answer.revision < this.snapshot.revision) return;
+    let snapshot: Snapshot;
+    if ('history' in answer) {
+      snapshot = answer;
+    } else {
+      if (!this.snapshot) return;
+      snapshot = withPreview(this.snapshot, answer);
+    }
     this.snapshot = snapshot;
     this.showSnapshot(snapshot);
   }

@@ -3,7 +3,7 @@
 // the worker dead when it crashes or stops answering.
 import type { Design, HistoryEntry } from '../design/types.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
-import type { Loaded, MeshSummary, Snapshot } from '../design/view-model.js';
+import type { Loaded, MeshSummary, PreviewSnapshot, Snapshot } from '../design/view-model.js';
 import type { Calls, CallType, LocalMesh, ParamSet, Request, WorkerMessage } from './protocol.js';
 
 /** A request the worker refused or failed on; the design in the worker is unchanged. */
@@ -56,7 +56,7 @@ export class CoreClient {
   private queuedPreview: {
     entry: HistoryEntry;
     mirror: HistoryEntry | undefined;
-    resolve: (s: Snapshot | null) => void;
+    resolve: (s: PreviewSnapshot | null) => void;
     reject: (e: Error) => void;
   } | null = null;
 
@@ -168,7 +168,7 @@ export class CoreClient {
    * with null where a later preview replaced this one before it was sent. `mirror`: the
    * stroke's mirrored copy (the mirror option), applied after it.
    */
-  preview(entry: HistoryEntry, mirror?: HistoryEntry): Promise<Snapshot | null> {
+  preview(entry: HistoryEntry, mirror?: HistoryEntry): Promise<PreviewSnapshot | null> {
     return new Promise((resolve, reject) => {
       if (this.previewInFlight) {
         this.queuedPreview?.resolve(null);
@@ -185,7 +185,7 @@ export class CoreClient {
    */
   commit(entry: HistoryEntry, mirror?: HistoryEntry): Promise<Snapshot> {
     this.dropQueuedPreview();
-    return this.call('applyEdit', { entry, mirror, preview: false });
+    return this.call('applyEdit', { entry, mirror, preview: false }).then(full);
   }
 
   /** Gives a stroke up: the state at the history's cursor again. */
@@ -234,19 +234,21 @@ export class CoreClient {
    * Parameters changed (key paths of a params entry and their values): one undoable history
    * entry; with `preview`, shown and not kept (a drag under way, committed at its end).
    */
-  setParams(params: ParamSet, preview = false): Promise<Snapshot> {
+  setParams(params: ParamSet, preview: true): Promise<PreviewSnapshot>;
+  setParams(params: ParamSet, preview?: false): Promise<Snapshot>;
+  setParams(params: ParamSet, preview = false): Promise<Snapshot | PreviewSnapshot> {
     return this.call('setParams', { params, preview });
   }
 
   private sendPreview(
     entry: HistoryEntry,
     mirror: HistoryEntry | undefined,
-    resolve: (s: Snapshot | null) => void,
+    resolve: (s: PreviewSnapshot | null) => void,
     reject: (e: Error) => void,
   ): void {
     this.previewInFlight = true;
     this.call('applyEdit', { entry, mirror, preview: true })
-      .then(resolve, reject)
+      .then((s) => resolve(s as PreviewSnapshot), reject)
       .finally(() => {
         this.previewInFlight = false;
         const next = this.queuedPreview;
@@ -259,4 +261,10 @@ export class CoreClient {
     this.queuedPreview?.resolve(null);
     this.queuedPreview = null;
   }
+}
+
+/** A commit's answer: a full snapshot (the worker answers a PreviewSnapshot to previews only). */
+function full(snapshot: Snapshot | PreviewSnapshot): Snapshot {
+  if (snapshot.preview) throw new Error('the worker answered a commit with a preview');
+  return snapshot;
 }

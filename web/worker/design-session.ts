@@ -8,12 +8,14 @@ import { InputError } from '../design/errors.js';
 import type { ParamState } from '../design/params.js';
 import { paramSections } from '../design/params.js';
 import type { HistoryEntry } from '../design/types.js';
+import { isParamsEntry } from '../design/types.js';
 import type {
   BodyMesh,
   Loaded,
   MeshSummary,
   PackedTrajectory,
   ParameterView,
+  PreviewSnapshot,
   Snapshot,
 } from '../design/view-model.js';
 import type { OpenedDocument } from '../engine/design-document.js';
@@ -110,42 +112,53 @@ export class DesignSession {
    * it had. A commit of the last preview's entries, nothing changed since, takes that preview's
    * fields and fall as they are (the document promotes it: no fit or simulation again).
    */
-  applyEdit(input: HistoryEntry, preview: boolean, mirror?: HistoryEntry): Snapshot {
+  applyEdit(input: HistoryEntry, preview: true, mirror?: HistoryEntry): PreviewSnapshot;
+  applyEdit(input: HistoryEntry, preview: false, mirror?: HistoryEntry): Snapshot;
+  applyEdit(
+    input: HistoryEntry,
+    preview: boolean,
+    mirror?: HistoryEntry,
+  ): Snapshot | PreviewSnapshot;
+  applyEdit(
+    input: HistoryEntry,
+    preview: boolean,
+    mirror?: HistoryEntry,
+  ): Snapshot | PreviewSnapshot {
     const document = this.current();
     const entries = mirror ? [input, mirror] : [input];
-    if (preview) {
-      const { fields, params } = document.preview(entries);
-      return this.snapshot(true, { fields, params });
-    }
+    if (preview) return this.previewSnapshot(document.preview(entries), entries);
     document.commit(entries);
-    return this.snapshot(false);
+    return this.snapshot();
   }
 
   /** The parameters `set` (key paths of formats.md's params entry) as one history entry. */
-  setParams(set: Record<string, unknown>, preview = false): Snapshot {
+  setParams(set: Record<string, unknown>, preview: true): PreviewSnapshot;
+  setParams(set: Record<string, unknown>, preview?: false): Snapshot;
+  setParams(set: Record<string, unknown>, preview?: boolean): Snapshot | PreviewSnapshot;
+  setParams(set: Record<string, unknown>, preview = false): Snapshot | PreviewSnapshot {
     return this.applyEdit({ op: 'params', set }, preview);
   }
 
   /** The state at the cursor again (a stroke given up). */
   cancelPreview(): Snapshot {
-    return this.snapshot(false);
+    return this.snapshot();
   }
 
   /** One step back: an entry, or the whole group of a mirrored stroke. */
   undo(): Snapshot {
     this.current().undo();
-    return this.snapshot(false);
+    return this.snapshot();
   }
 
   redo(): Snapshot {
     this.current().redo();
-    return this.snapshot(false);
+    return this.snapshot();
   }
 
   /** Moves the cursor to `index` entries applied (0: the origin), keeping every entry. */
   jumpTo(index: number): Snapshot {
     this.current().jumpTo(index);
-    return this.snapshot(false);
+    return this.snapshot();
   }
 
   /**
@@ -178,9 +191,9 @@ export class DesignSession {
         'the design changed while this was being worked out; nothing was applied (try again)',
       );
     }
-    if (entries.length === 0) return this.snapshot(false);
+    if (entries.length === 0) return this.snapshot();
     document.commit(entries);
-    return this.snapshot(false);
+    return this.snapshot();
   }
 
   /** Builds the open design's fast-edit factors (the first edit would otherwise). */
@@ -200,7 +213,7 @@ export class DesignSession {
     this.document = document;
     const origin = document.fieldsAt(0).originArrows;
     const loaded: Loaded = {
-      snapshot: this.snapshot(false),
+      snapshot: this.snapshot(),
       directions: this.core.samples(document.samples),
       mesh: document.mesh ? bodyMeshOf(document.mesh) : null,
       originScale: { force: largestArrow(origin.force), torque: largestArrow(origin.torque) },
@@ -209,19 +222,40 @@ export class DesignSession {
     return loaded;
   }
 
-  /** The views' data, copied (the copies are transferred to the main thread). */
-  private snapshot(
-    preview: boolean,
-    previewed?: { fields: DesignFields; params: ParamState },
-  ): Snapshot {
+  /**
+   * A preview's answer: the arrows of the fields its entries edit, the fall and the
+   * parameters (copied; no history, no name: they are the cursor's).
+   */
+  private previewSnapshot(
+    previewed: { fields: DesignFields; params: ParamState },
+    entries: readonly HistoryEntry[],
+  ): PreviewSnapshot {
     const document = this.current();
-    const params = previewed?.params ?? document.paramsAt();
-    const fields = previewed?.fields ?? document.fieldsAt();
-    const fall = previewed ? document.previewFall() : document.fallAt();
+    const { fields, params } = previewed;
+    const arrows: PreviewSnapshot['arrows'] = {};
+    for (const entry of entries) {
+      if (!isParamsEntry(entry)) arrows[entry.field] = fields[entry.field].arrows.slice();
+    }
     this.revision += 1;
     return {
       revision: this.revision,
-      preview,
+      preview: true,
+      arrows,
+      trajectory: packed(document.previewFall(), params['sim.fps'] as number),
+      params: parameterView(params, document.meshScale),
+    };
+  }
+
+  /** The views' data at the cursor, copied (the copies are transferred to the main thread). */
+  private snapshot(): Snapshot {
+    const document = this.current();
+    const params = document.paramsAt();
+    const fields = document.fieldsAt();
+    const fall = document.fallAt();
+    this.revision += 1;
+    return {
+      revision: this.revision,
+      preview: false,
       name: document.name,
       arrows: { force: fields.force.arrows.slice(), torque: fields.torque.arrows.slice() },
       trajectory: packed(fall, params['sim.fps'] as number),

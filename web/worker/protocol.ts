@@ -1,7 +1,7 @@
 // The messages between the main thread and the core worker: each request carries an id and a
 // type, each reply the same id; both are discriminated unions checked by the compiler.
 import type { Design, FieldName, HistoryEntry } from '../design/types.js';
-import type { Loaded, MeshSummary, Snapshot } from '../design/view-model.js';
+import type { Loaded, MeshSummary, PreviewSnapshot, Snapshot } from '../design/view-model.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
 
 // The views' types live in design/view-model.ts; re-exported for the modules that still
@@ -14,6 +14,7 @@ export type {
   MeshSummary,
   PackedTrajectory,
   ParameterView,
+  PreviewSnapshot,
   Snapshot,
 } from '../design/view-model.js';
 
@@ -46,14 +47,15 @@ export interface Calls {
   /** `mirror`: the entry's mirrored copy, committed with it as one undo step. */
   applyEdit: {
     args: { entry: HistoryEntry; mirror?: HistoryEntry; preview: boolean };
-    result: Snapshot;
+    /** A PreviewSnapshot for a preview (only what it changes). */
+    result: Snapshot | PreviewSnapshot;
   };
   cancelPreview: { args: Record<string, never>; result: Snapshot };
   undo: { args: Record<string, never>; result: Snapshot };
   redo: { args: Record<string, never>; result: Snapshot };
   jumpTo: { args: { index: number }; result: Snapshot };
   /** One params history entry of `params` (with `preview`, not kept: a drag under way). */
-  setParams: { args: { params: ParamSet; preview?: boolean }; result: Snapshot };
+  setParams: { args: { params: ParamSet; preview?: boolean }; result: Snapshot | PreviewSnapshot };
   /** The design at the cursor; with `withRedo`, its history holds the undone entries too. */
   getDesign: { args: { withRedo?: boolean }; result: { design: Design; cursor: number } };
   /**
