@@ -192,3 +192,27 @@ describe('undo steps over a history with groups', () => {
     expect(freshGroup(entries)).toBe(5);
   });
 });
+
+describe('the plane search’s nearest-vertex matching', () => {
+  it('gives the error of the brute-force O(V²) search, exactly', () => {
+    let seed = 7;
+    const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 2 - 1;
+    const v = Float64Array.from({ length: 3 * 700 }, random);
+    const plane = findSymmetryPlane(v);
+    expect(plane).not.toBeNull();
+    const n = plane?.normal as Vec3;
+    let radius = 0;
+    let sum = 0;
+    for (let i = 0; i < v.length; i += 3)
+      radius = Math.max(radius, Math.hypot(v[i], v[i + 1], v[i + 2]));
+    for (let i = 0; i < v.length; i += 3) {
+      const r = reflect(v.subarray(i, i + 3), n);
+      let best = Infinity;
+      for (let j = 0; j < v.length; j += 3) {
+        best = Math.min(best, (v[j] - r[0]) ** 2 + (v[j + 1] - r[1]) ** 2 + (v[j + 2] - r[2]) ** 2);
+      }
+      sum += Math.sqrt(best);
+    }
+    expect(plane?.error).toBe(sum / (v.length / 3) / radius);
+  });
+});

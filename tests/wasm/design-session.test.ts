@@ -154,3 +154,15 @@ describe('a stroke committed after its last preview', () => {
     simulate.mockRestore();
   });
 });
+
+describe('the body mesh’s mirror plane', () => {
+  it('is found in the worker and sent with the mesh, once per mesh', async () => {
+    const other = new DesignSession(await loadCore(), assets);
+    const loaded = await other.loadPreset('leaf');
+    expect(loaded.mesh).not.toBeNull();
+    expect(loaded.symmetry).not.toBeNull();
+    expect(loaded.symmetry?.error).toBeLessThan(0.05);
+    const { design, cursor } = other.getDesign(true);
+    expect((await other.openDesign(design, cursor)).symmetry).toEqual(loaded.symmetry);
+  });
+});

@@ -2,7 +2,7 @@
 // the fall as the core packs it, the body's mesh, the history and the parameters. Plain data
 // that crosses threads; the main thread imports these types and the client only.
 import type { TrajectoryEnd } from './trajectory.js';
-import type { Body, Design, HistoryEntry } from './types.js';
+import type { Body, Design, HistoryEntry, Vec3 } from './types.js';
 
 /** M x 3 arrows (C = Y A at the sample directions) of both fields, body frame. */
 export interface FieldArrows {
@@ -74,12 +74,24 @@ export function withPreview(last: Snapshot, preview: PreviewSnapshot): Snapshot 
   return { ...last, ...preview, arrows: { ...last.arrows, ...preview.arrows } };
 }
 
+/** The body's mirror plane (engine/symmetry-plane.ts finds it, in the worker). */
+export interface SymmetryPlane {
+  /** Unit normal of the plane (body frame); the plane passes through the centre of mass. */
+  normal: Vec3;
+  /** Mean distance from a reflected vertex to the nearest vertex, over the body's radius. */
+  error: number;
+  /** Short name for tooltips: "x = 0", "y = 0", "z = 0" or "principal plane". */
+  name: string;
+}
+
 /** What loading a design adds to a snapshot: the sample directions and the body. */
 export interface Loaded {
   snapshot: Snapshot;
   /** M x 3 unit sample directions d_i (body frame). */
   directions: Float64Array;
   mesh: BodyMesh | null;
+  /** The body mesh's best mirror plane (found once per mesh); null without a mesh. */
+  symmetry: SymmetryPlane | null;
   /** Largest arrow length of each field at the design's origin: the panels' fixed scale. */
   originScale: { force: number; torque: number };
   /** Notes for the user about the opened design (an imported mesh's checks, a stand-in mesh). */

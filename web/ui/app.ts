@@ -8,7 +8,7 @@ import type { Tool, ToolName } from '../editor/tools.js';
 import { TOOLS, toolNamed } from '../editor/tools.js';
 import { PRESET_NAMES } from '../engine/preset-library.js';
 import type { SymmetryPlane } from '../editor/mirror.js';
-import { findSymmetryPlane, mirrorEntry, mirrorMap, SYMMETRIC_ERROR } from '../editor/mirror.js';
+import { mirrorEntry, mirrorMap, SYMMETRIC_ERROR } from '../editor/mirror.js';
 import { Playback } from '../preview/playback.js';
 import { playbackControls } from '../preview/playback-controls.js';
 import { PreviewPanel } from '../preview/preview-panel.js';
@@ -259,7 +259,7 @@ export class App {
 
   /** The body's mirror plane and the mirror image of each sample (none without a mesh). */
   private findSymmetry(loaded: Loaded): void {
-    const plane = loaded.mesh ? findSymmetryPlane(loaded.mesh.vertices) : null;
+    const plane = loaded.symmetry;
     this.symmetry = plane ? { plane, map: mirrorMap(loaded.directions, plane.normal) } : null;
     const button = byId<HTMLButtonElement>('mirror');
     button.disabled = plane === null;
