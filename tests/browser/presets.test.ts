@@ -29,9 +29,14 @@ describe.each(PRESET_NAMES)('preset %s', (name) => {
     const trajectory = await page.evaluate(() => window.__hedgehog!.trajectory());
     expect(trajectory.frameCount).toBeGreaterThan(10);
     expect(trajectory.end).not.toBe('diverged');
+    // An undrawn view reads 0. The preview frames the whole fall: framed around the sphere's
+    // 20 m drop, its ground, trail and body cover about 2% of the view (1.99% measured once).
+    const least = { force: 0.02, torque: 0.02, preview: 0.01 };
     for (const view of ['force', 'torque', 'preview'] as const) {
       const stats = await page.evaluate((v) => window.__hedgehog!.pixels(v), view);
-      expect(stats.drawn / (stats.width * stats.height), `${view} drawn`).toBeGreaterThan(0.02);
+      expect(stats.drawn / (stats.width * stats.height), `${view} drawn`).toBeGreaterThan(
+        least[view],
+      );
     }
     await screenshot(page, `preset-${name}`);
     expect(errors).toEqual([]);
