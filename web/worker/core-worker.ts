@@ -3,7 +3,6 @@
 import createHedgehogCore from '../../build/wasm/hedgehog-core.mjs';
 import wasmUrl from '../../build/wasm/hedgehog-core.wasm?url';
 import { HedgehogCore } from '../core/core.js';
-import { DEFAULTS } from '../design/defaults.js';
 import { DesignSession } from './design-session.js';
 import { FetchAssets } from './fetch-assets.js';
 import type { Calls, CallType, ReadyMessage, Reply, Request, WorkerErrorInfo } from './protocol.js';
@@ -19,9 +18,8 @@ function errorInfo(error: unknown): WorkerErrorInfo {
 async function start(): Promise<DesignSession> {
   const wasm = await createHedgehogCore({ locateFile: () => wasmUrl });
   const core = new HedgehogCore(wasm);
-  // The Cholesky factor every preset's fit needs (M = 500, N = 30, λ = 1, ~0.06 s), built
-  // while the main thread is still building its views rather than after the first request.
-  core.fitter(DEFAULTS.samples, DEFAULTS.degree, DEFAULTS.lambda);
+  // No fit is needed to open a preset (their fields are precomputed); the open design's own
+  // fitter is prepared after the first reply (prepareEditsAfter).
   return new DesignSession(core, new FetchAssets(`${scope.location.origin}/`));
 }
 

@@ -3,7 +3,6 @@
 // request (snapshots, the sample directions, the body mesh). Mesh files are read and imported
 // here too, every check before the open document is replaced.
 import type { HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.js';
-import { DEFAULTS } from '../design/defaults.js';
 import { InputError } from '../design/errors.js';
 import type { ParamState } from '../design/params.js';
 import { paramSections } from '../design/params.js';
@@ -201,8 +200,7 @@ export class DesignSession {
 
   /** Builds the open design's fast-edit factors (the first edit would otherwise). */
   prepareEdits(): void {
-    if (this.document) this.document.prepareEdits();
-    else this.core.fitter(DEFAULTS.samples, DEFAULTS.degree, DEFAULTS.lambda).prepare();
+    this.document?.prepareEdits();
   }
 
   private current(): DesignDocument {
