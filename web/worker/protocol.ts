@@ -112,23 +112,31 @@ export type WorkerMessage = Reply | ReadyMessage;
 
 export type { FieldName };
 
-/** The transferable buffers of a result, so that posting it moves rather than copies them. */
+/**
+ * The buffers of a result to transfer, so that posting it moves rather than copies them: the
+ * buffer of every typed array (and every ArrayBuffer) reachable from it, through objects and
+ * arrays at any depth, each once. A view on part of a larger buffer (a subarray, the wasm
+ * heap) is left out: moving its buffer would take more than the result, and maybe what the
+ * worker still uses; it is copied. The worker's replies make every array a copy of its own
+ * (tests/wasm/worker-transfers.test.ts checks that nothing is copied).
+ */
 export function transferablesOf(result: unknown): Transferable[] {
-  const out: Transferable[] = [];
-  const seen = new Set<ArrayBufferLike>();
-  const visit = (value: unknown, depth: number): void => {
-    if (depth > 4 || value === null || typeof value !== 'object') return;
-    if (ArrayBuffer.isView(value)) {
-      const buffer = value.buffer;
-      if (buffer instanceof ArrayBuffer && !seen.has(buffer)) {
-        seen.add(buffer);
-        out.push(buffer);
-      }
-      return;
+  const buffers = new Set<ArrayBuffer>();
+  const visited = new Set<object>();
+  const visit = (value: unknown): void => {
+    if (value === null || typeof value !== 'object' || visited.has(value)) return;
+    visited.add(value);
+    if (value instanceof ArrayBuffer) {
+      buffers.add(value);
+    } else if (ArrayBuffer.isView(value)) {
+      const whole = value.byteOffset === 0 && value.byteLength === value.buffer.byteLength;
+      if (whole && value.buffer instanceof ArrayBuffer) buffers.add(value.buffer);
+    } else if (Array.isArray(value)) {
+      for (const item of value) if (typeof item === 'object') visit(item);
+    } else {
+      for (const item of Object.values(value)) visit(item);
     }
-    if (Array.isArray(value)) return;
-    for (const item of Object.values(value)) visit(item, depth + 1);
   };
-  visit(result, 0);
-  return out;
+  visit(result);
+  return [...buffers];
 }
