@@ -183,6 +183,23 @@ function readSimKey<T>(get: (key: string) => unknown, key: string): T {
   return (value === undefined ? layoutDefault(f) : readLayoutValue(f, value, key)) as T;
 }
 
+/**
+ * A section of simulation keys only (`initial`, `sim`, `air.gust`, `body.addedMass`): each key
+ * read with its SIM_FIELDS check and range or given its default, in the order of `keys` (the
+ * format's), and the section's unknown keys kept.
+ */
+function readLayoutSection<T>(
+  value: unknown,
+  section: string,
+  keys: readonly (keyof T & string)[],
+): T {
+  const [source, get] = readSection(value, section);
+  const out: JsonObject = {};
+  for (const key of keys) out[key] = readSimKey(get, `${section}.${key}`);
+  copyUnknownKeys(source, new Set(keys), out, section, section.split('.').length + 1);
+  return out as T;
+}
+
 function readBody(value: unknown): Body {
   const [source, get] = readSection(value, 'body');
   const mesh = orDefault(get('mesh'), DEFAULTS.body.mesh, (v) => {
@@ -191,12 +208,10 @@ function readBody(value: unknown): Body {
     if (text === '') fail('body.mesh', 'expected a non-empty string or null');
     return text;
   });
-  const [addedSource, getAdded] = readSection(get('addedMass'), 'body.addedMass');
-  const addedMass: AddedMass = {
-    translational: readSimKey(getAdded, 'body.addedMass.translational'),
-    rotational: readSimKey(getAdded, 'body.addedMass.rotational'),
-  };
-  copyUnknownKeys(addedSource, new Set(Object.keys(addedMass)), addedMass, 'body.addedMass', 3);
+  const addedMass = readLayoutSection<AddedMass>(get('addedMass'), 'body.addedMass', [
+    'translational',
+    'rotational',
+  ]);
   const body: Body = {
     mass: readSimKey(get, 'body.mass'),
     inertia: readSimKey(get, 'body.inertia'),
@@ -217,13 +232,7 @@ function readBody(value: unknown): Body {
 
 function readAir(value: unknown): Air {
   const [source, get] = readSection(value, 'air');
-  const [gustSource, getGust] = readSection(get('gust'), 'air.gust');
-  const gust: Gust = {
-    seed: readSimKey(getGust, 'air.gust.seed'),
-    intensity: readSimKey(getGust, 'air.gust.intensity'),
-    band: readSimKey(getGust, 'air.gust.band'),
-  };
-  copyUnknownKeys(gustSource, new Set(Object.keys(gust)), gust, 'air.gust', 3);
+  const gust = readLayoutSection<Gust>(get('gust'), 'air.gust', ['seed', 'intensity', 'band']);
   const air: Air = {
     density: readSimKey(get, 'air.density'),
     wind: readSimKey(get, 'air.wind'),
@@ -236,28 +245,16 @@ function readAir(value: unknown): Air {
 }
 
 function readInitial(value: unknown): InitialState {
-  const [source, get] = readSection(value, 'initial');
-  const initial: InitialState = {
-    position: readSimKey(get, 'initial.position'),
-    orientation: readSimKey(get, 'initial.orientation'),
-    velocity: readSimKey(get, 'initial.velocity'),
-    angularVelocity: readSimKey(get, 'initial.angularVelocity'),
-  };
-  copyUnknownKeys(source, new Set(Object.keys(initial)), initial, 'initial', 2);
-  return initial;
+  return readLayoutSection<InitialState>(value, 'initial', [
+    'position',
+    'orientation',
+    'velocity',
+    'angularVelocity',
+  ]);
 }
 
 function readSim(value: unknown): SimSettings {
-  const [source, get] = readSection(value, 'sim');
-  const sim: SimSettings = {
-    duration: readSimKey(get, 'sim.duration'),
-    dt: readSimKey(get, 'sim.dt'),
-    fps: readSimKey(get, 'sim.fps'),
-    ground: readSimKey(get, 'sim.ground'),
-    start: readSimKey(get, 'sim.start'),
-  };
-  copyUnknownKeys(source, new Set(Object.keys(sim)), sim, 'sim', 2);
-  return sim;
+  return readLayoutSection<SimSettings>(value, 'sim', ['duration', 'dt', 'fps', 'ground', 'start']);
 }
 
 function readFit(value: unknown): FitSettings {
