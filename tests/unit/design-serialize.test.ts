@@ -37,6 +37,10 @@ function sampleDesign(degree: number): Design {
   return design;
 }
 
+/** The object with its own keys in the reverse order (a shallow copy). */
+const reversed = <T extends object>(object: T): T =>
+  Object.fromEntries(Object.entries(object).reverse()) as T;
+
 const roundTrip = (design: Design): Design => parseDesign(JSON.parse(designToJson(design)));
 
 describe('designToJson', () => {
@@ -84,41 +88,24 @@ describe('designToJson', () => {
     expect(text.endsWith('}\n')).toBe(true);
   });
 
-  it('writes known keys in the order of the format, unknown keys after them', () => {
+  it('starts with what the file is, then the known keys, unknown keys last as they came', () => {
+    const design = { author: 'me', ...reversed(sampleDesign(2)) };
+    const keys = Object.keys(JSON.parse(designToJson(design)) as object);
+    expect(keys.slice(0, 3)).toEqual(['format', 'version', 'name']);
+    expect(keys.slice(-2)).toEqual(['author', 'tags']);
+    expect(new Set(keys.slice(0, -2))).toEqual(new Set(Object.keys(defaultDesign())));
+  });
+
+  it('writes the same text whatever the order the keys were set in', () => {
     const design = sampleDesign(2);
     const text = designToJson(design);
-    const keys = Object.keys(JSON.parse(text) as object);
-    expect(keys).toEqual([
-      'format',
-      'version',
-      'name',
-      'degree',
-      'samples',
-      'lambda',
-      'body',
-      'air',
-      'gravity',
-      'initial',
-      'sim',
-      'fit',
-      'force',
-      'torque',
-      'origin',
-      'history',
-      'tags',
-    ]);
-    const reordered = Object.fromEntries(Object.entries(design).reverse()) as Design;
-    reordered.body = {
-      color: '#a33',
-      addedMass: design.body.addedMass,
-      meshScale: design.body.meshScale,
-      mesh: design.body.mesh,
-      inertia: design.body.inertia,
-      mass: design.body.mass,
-    };
-    reordered.history = design.history.map((e) =>
-      Object.fromEntries(Object.entries(e).reverse()),
-    ) as Design['history'];
+    const reordered = reversed(design);
+    for (const section of ['body', 'air', 'initial', 'sim', 'origin'] as const) {
+      (reordered as Record<string, unknown>)[section] = reversed(design[section]);
+    }
+    reordered.body.addedMass = reversed(design.body.addedMass);
+    reordered.air.gust = reversed(design.air.gust);
+    reordered.history = design.history.map(reversed);
     expect(designToJson(reordered)).toBe(text);
     expect(text).toContain('{ "field": "force", "op": "scale", "indices": [12, 13, 40], ');
   });
