@@ -4,7 +4,6 @@
 import { describe, expect, it } from 'vitest';
 
 import type { Design, HistoryEntry } from '../../web/design/types.js';
-import { parseDesign } from '../../web/design/validate.js';
 import {
   decodeLink,
   encodeLink,
@@ -13,31 +12,16 @@ import {
   originFingerprint,
 } from '../../web/share/link.js';
 import { toBase64Url } from '../../web/share/base64url.js';
+import { parseDesign } from '../../web/design/validate.js';
 import { deflateSync } from 'fflate';
 
-/** A small design (degree 1, 12 samples) with an explicit origin and three edits. */
-function smallDesign(): Design {
-  const rows = (s: number) => [0, 1, 2, 3].map((k) => [s * (k + 1), 0 - s * k, 0.25 * s]);
-  return parseDesign({
+import { smallDesign } from '../support/small-design.js';
+
+/** The small design (tests/support/small-design.ts) with wind, drag and four edits. */
+function goldenDesign(): Design {
+  return smallDesign({
     name: 'golden leaf',
-    degree: 1,
-    samples: 12,
-    lambda: 0.5,
-    body: {
-      mass: 0.003,
-      inertia: [
-        [2e-6, 0, 0],
-        [0, 3e-6, 0],
-        [0, 0, 2e-6],
-      ],
-      mesh: null,
-    },
     air: { density: 1.2, wind: [0.5, 0, 0], rotationalDrag: [1e-7, 2e-7, 1e-7] },
-    initial: { position: [0, 3, 0], orientation: [0, 0, 0, 1] },
-    sim: { duration: 5, dt: 0.001, fps: 60, ground: 0 },
-    force: { coefficients: rows(0.001) },
-    torque: { coefficients: rows(0.0001) },
-    origin: { force: rows(0.001), torque: rows(0.0001) },
     history: [
       { field: 'force', op: 'scale', indices: [1, 4, 7], weights: [1, 0.8765, 0.25], factor: 1.6 },
       { field: 'torque', op: 'rotate', indices: [0, 2], axis: [0, 0, 1], angle: 0.7, lambda: 2 },
@@ -49,7 +33,7 @@ function smallDesign(): Design {
 }
 
 /**
- * Version 1 pinned: this exact text must keep opening to smallDesign() in every later
+ * Version 1 pinned: this exact text must keep opening to goldenDesign() in every later
  * Hedgehog. (If the compressor changes, encode may give other bytes; decode must not change.)
  */
 const GOLDEN =
@@ -70,13 +54,13 @@ const withoutCoefficients = (d: Design) => ({
 
 describe('a version-1 link', () => {
   it('is the pinned text for the small design', () => {
-    expect(encodeLink(smallDesign())).toBe(GOLDEN);
+    expect(encodeLink(goldenDesign())).toBe(GOLDEN);
   });
 
   it('the pinned text opens to the small design and its whole history', () => {
     const result = decodeLink(GOLDEN);
     if (!result.ok) throw new Error(result.message);
-    const design = smallDesign();
+    const design = goldenDesign();
     expect(result.content.presetOrigin).toBeNull();
     expect(result.content.cursor).toBe(4);
     expect(withoutCoefficients(result.content.design)).toEqual(withoutCoefficients(design));
@@ -85,7 +69,7 @@ describe('a version-1 link', () => {
   });
 
   it('opens from a whole URL, a fragment or the bare text', () => {
-    const link = encodeLink(smallDesign(), { cursor: 2 });
+    const link = encodeLink(goldenDesign(), { cursor: 2 });
     const url = linkUrl('https://example.org/app/?x=1#old', link);
     expect(url).toBe(`https://example.org/app/?x=1#d=${link}`);
     expect(linkFromFragment(new URL(url).hash)).toBe(link);
@@ -96,27 +80,17 @@ describe('a version-1 link', () => {
   });
 
   it('weights that are not multiples of 1e-4 come back exactly', () => {
-    const result = decodeLink(encodeLink(smallDesign()));
+    const result = decodeLink(encodeLink(goldenDesign()));
     expect(result.ok && result.content.design.history[2].weights).toEqual([0.1 + 0.2, 1]);
   });
 });
 
 /** A design with params entries and every key added to version 1 since the first golden. */
 function paramsDesign(): Design {
-  const rows = (s: number) => [0, 1, 2, 3].map((k) => [s * (k + 1), 0 - s * k, 0.25 * s]);
-  return parseDesign({
+  return smallDesign({
     name: 'golden params',
-    degree: 1,
-    samples: 12,
     lambda: 0.25,
     body: {
-      mass: 0.003,
-      inertia: [
-        [2e-6, 0, 0],
-        [0, 3e-6, 0],
-        [0, 0, 2e-6],
-      ],
-      mesh: null,
       addedMass: {
         translational: [
           [1e-4, 0, 0],
@@ -134,9 +108,6 @@ function paramsDesign(): Design {
     initial: { position: [0, 5, 0] },
     sim: { duration: 5, start: 2.5 },
     fit: { prior: 'smooth' },
-    force: { coefficients: rows(0.001) },
-    torque: { coefficients: rows(0.0001) },
-    origin: { force: rows(0.001), torque: rows(0.0001) },
     history: [
       {
         field: 'force',
@@ -240,7 +211,7 @@ function expectRefused(text: unknown, pattern?: RegExp): string {
 }
 
 describe('a bad link gives a message and no design', () => {
-  const good = encodeLink(smallDesign());
+  const good = encodeLink(goldenDesign());
   const payload = (design: Record<string, unknown>, history: unknown[] = []) =>
     JSON.stringify({ design, history });
 
@@ -299,7 +270,7 @@ describe('a bad link gives a message and no design', () => {
     expectRefused(rawLink(payload({ body: { mesh: 'javascript:alert(1)' } })), /mesh/);
     expectRefused(rawLink(payload({ body: { mesh: 'https://evil.example/x.obj' } })), /mesh/);
     expectRefused(rawLink(payload({ body: { mesh: 'preset:nothing' } })), /unknown preset/);
-    expect(() => encodeLink({ ...smallDesign(), name: '<b>bold</b>' })).toThrow(/markup/);
+    expect(() => encodeLink({ ...goldenDesign(), name: '<b>bold</b>' })).toThrow(/markup/);
   });
 
   it('refuses payloads of the wrong shape', () => {
@@ -321,7 +292,7 @@ describe('a bad link gives a message and no design', () => {
 
 describe('10 000 mutated links', () => {
   it('never throw, never take 100 ms, and always end in a design or a message', () => {
-    const sources = [encodeLink(smallDesign()), presetLink()];
+    const sources = [encodeLink(goldenDesign()), presetLink()];
     let seed = 987654321;
     const next = () => (seed = (Math.imul(seed ^ (seed >>> 13), 0x5bd1e995) + 1) >>> 0) / 2 ** 32;
     const pick = (n: number) => Math.floor(next() * n);

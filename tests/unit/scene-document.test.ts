@@ -5,34 +5,17 @@
 import { describe, expect, it } from 'vitest';
 
 import type { Design } from '../../web/design/types.js';
-import { parseDesign } from '../../web/design/validate.js';
 import { defaultSceneFile, SceneDocument, withValue } from '../../web/scene/scene-document.js';
 import type { SceneFile } from '../../web/scene/scene-document.js';
 import { decodeLink } from '../../web/share/link.js';
 import { decodeSceneLink, encodeSceneLink, sceneLinkUrl } from '../../web/share/scene-link.js';
 
-/** A small design (degree 1, 12 samples) with an explicit origin and two edits. */
-function smallDesign(name = 'small leaf'): Design {
-  const rows = (s: number) => [0, 1, 2, 3].map((k) => [s * (k + 1), 0 - s * k, 0.25 * s]);
-  return parseDesign({
+import { smallDesign } from '../support/small-design.js';
+
+/** The small design (tests/support/small-design.ts) named `name`, with two edits. */
+function twoEdits(name = 'small leaf'): Design {
+  return smallDesign({
     name,
-    degree: 1,
-    samples: 12,
-    lambda: 0.5,
-    body: {
-      mass: 0.003,
-      inertia: [
-        [2e-6, 0, 0],
-        [0, 3e-6, 0],
-        [0, 0, 2e-6],
-      ],
-      mesh: null,
-    },
-    initial: { position: [0, 3, 0], orientation: [0, 0, 0, 1] },
-    sim: { duration: 5, dt: 0.001, fps: 60, ground: 0 },
-    force: { coefficients: rows(0.001) },
-    torque: { coefficients: rows(0.0001) },
-    origin: { force: rows(0.001), torque: rows(0.0001) },
     history: [
       { field: 'force', op: 'scale', indices: [1, 4, 7], weights: [1, 0.8765, 0.25], factor: 1.6 },
       { field: 'torque', op: 'rotate', indices: [0, 2], axis: [0, 0, 1], angle: 0.7 },
@@ -42,8 +25,8 @@ function smallDesign(name = 'small leaf'): Design {
 
 function scene(): SceneFile {
   return defaultSceneFile([
-    { design: smallDesign(), weight: 3 },
-    { design: smallDesign('second'), weight: 1 },
+    { design: twoEdits(), weight: 3 },
+    { design: twoEdits('second'), weight: 1 },
   ]);
 }
 
