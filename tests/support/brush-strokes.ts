@@ -47,3 +47,12 @@ export function footprint(dirs: Float64Array, next: () => number): Footprint {
 export function edited(core: HedgehogCore, design: Design, entries: HistoryEntry[]): Design {
   return entries.reduce((d, e) => applyEdit(core, d, { ...e, lambda: d.lambda }), design);
 }
+
+/** A stroke scaling the force arrows `indices` by `factor` (the first at weight 1, the rest 0.5). */
+export const scaleStroke = (indices: number[], factor: number): HistoryEntry => ({
+  field: 'force',
+  op: 'scale',
+  indices,
+  weights: indices.map((_, k) => (k === 0 ? 1 : 0.5)),
+  factor,
+});

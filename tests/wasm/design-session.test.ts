@@ -5,11 +5,11 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it, vi } from 'vitest';
 
 import { loadCore, packageRoot } from '../../web/core/load-node.js';
-import type { HistoryEntry } from '../../web/design/types.js';
 import type { AssetSource } from '../../web/engine/preset-library.js';
 import { relativeError } from '../../web/engine/fields.js';
 import { DesignSession } from '../../web/worker/design-session.js';
 import type { PreviewSnapshot, Snapshot } from '../../web/worker/protocol.js';
+import { scaleStroke as scale } from '../support/brush-strokes.js';
 
 /** public/ as shipped, with a stand-in leaf spec where the preset file is not there yet. */
 const assets: AssetSource = {
@@ -28,14 +28,6 @@ const assets: AssetSource = {
     }
   },
 };
-
-const scale = (indices: number[], factor: number): HistoryEntry => ({
-  field: 'force',
-  op: 'scale',
-  indices,
-  weights: indices.map((_, k) => (k === 0 ? 1 : 0.5)),
-  factor,
-});
 
 let session: DesignSession;
 let start: Snapshot;

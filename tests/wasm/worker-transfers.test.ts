@@ -9,7 +9,6 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadCore } from '../../web/core/load-node.js';
 import { publicAssets } from '../../web/cli/io.js';
 import type { HedgehogCore } from '../../web/core/core.js';
-import type { HistoryEntry } from '../../web/design/types.js';
 import type { Snapshot } from '../../web/design/view-model.js';
 import { solveAnswer } from '../../web/explore/solve-answers.js';
 import type { SolveRequest } from '../../web/explore/solve-protocol.js';
@@ -17,6 +16,7 @@ import { encodeLink } from '../../web/share/link.js';
 import { DesignSession } from '../../web/worker/design-session.js';
 import { transferablesOf } from '../../web/worker/protocol.js';
 import { cube, toBinaryStl } from '../support/mesh-files.js';
+import { scaleStroke as scale } from '../support/brush-strokes.js';
 
 /** Every typed array reachable from `value` (objects and arrays, any depth), by its path. */
 function viewsIn(value: unknown, path = 'reply', out = new Map<string, ArrayBufferView>()) {
@@ -56,14 +56,6 @@ function post<T>(reply: T): T {
 function state({ arrows, trajectory, params, history }: Snapshot) {
   return { arrows, trajectory, params, cursor: history.cursor };
 }
-
-const scale = (indices: number[], factor: number): HistoryEntry => ({
-  field: 'force',
-  op: 'scale',
-  indices,
-  weights: indices.map((_, k) => (k === 0 ? 1 : 0.5)),
-  factor,
-});
 
 let core: HedgehogCore;
 let session: DesignSession;
