@@ -1,6 +1,8 @@
 // Scene files (formats.md "Scene file") refused with the key path of the bad value, designs
 // named by file read through the caller's reader (its own path in the message), unknown keys
 // listed; the defaults of a minimal scene.
+import { readFileSync } from 'node:fs';
+
 import { describe, expect, it } from 'vitest';
 
 import { defaultDesign } from '../../web/design/defaults.js';
@@ -19,30 +21,21 @@ const files: DesignFiles = {
   },
 };
 
+/** The example scene file of docs/scenes.md, its inline design the default design. */
+const docsExample = (() => {
+  const text = readFileSync(new URL('../../docs/scenes.md', import.meta.url), 'utf8');
+  const block = /## The file\n\n```json\n([^`]*)```/.exec(text);
+  if (!block) throw new Error('docs/scenes.md: no example scene file under "## The file"');
+  return block[1].replace('{ "…inline design…" }', designText);
+})();
+
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- the cases poke at raw JSON
 function sceneInput(): any {
-  return {
-    format: 'hedgehog-scene',
-    version: 1,
-    name: 'test',
-    designs: [
-      { design: 'leaf.json', weight: 3 },
-      { design: JSON.parse(designText), weight: 1 },
-    ],
-    emitter: { shape: 'box', center: [0, 4, 0], size: [3, 0.5, 3] },
-    count: 20,
-    release: [0, 6],
-    seed: 7,
-    variation: { tilt: 30, yaw: 180, spin: 2, throw: 0.3, size: 0.15 },
-    air: { density: 1.225, wind: [1.5, 0, 0], gust: { seed: 3, intensity: [0.8, 0.3] } },
-    ground: 0,
-    duration: 12,
-    fps: 30,
-  };
+  return JSON.parse(docsExample);
 }
 
 describe('a valid scene', () => {
-  it('reads the formats.md example, designs by file and inline', () => {
+  it('reads the example of docs/scenes.md, designs by file and inline', () => {
     const { scene, ignored } = parseScene(sceneInput(), files);
     expect(ignored).toEqual([]);
     expect(scene.designs.map((d) => [d.source, d.weight])).toEqual([

@@ -1,5 +1,5 @@
 // The scene figure of targets.md for `hedgehog bench`: `scene_ms`, a scene of 200 leaves over
-// 12 s at 30 fps in gusty wind (the formats.md example scene with the leaf preset) prepared and
+// 12 s at 30 fps in gusty wind (the example scene of docs/scenes.md with the leaf preset) prepared and
 // run on a pool of worker threads over every core, as `hedgehog scene` runs it (the workers'
 // start and core load included, the output file not); beside it the baseline, the same 200
 // falls one after the other in this thread. Medians of SCENE_RUNS runs after one warm-up each
@@ -16,7 +16,7 @@ import { workerRunner } from './scene-pool.js';
 
 export const SCENE_RUNS = 5;
 
-/** The benchmark's scene: formats.md's example with 200 leaves. */
+/** The benchmark's scene: the example of docs/scenes.md, 200 leaves. */
 export async function benchScene(core: HedgehogCore) {
   const leaf = await buildPreset(core, publicAssets, 'leaf');
   return parseScene({
