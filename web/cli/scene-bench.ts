@@ -1,9 +1,9 @@
 // The scene figure of targets.md for `hedgehog bench`: `scene_ms`, a scene of 200 leaves over
-// 12 s at 30 fps in gusty wind (the example scene of docs/scenes.md with the leaf preset) prepared and
-// run on a pool of worker threads over every core, as `hedgehog scene` runs it (the workers'
-// start and core load included, the output file not); beside it the baseline, the same 200
-// falls one after the other in this thread. Medians of SCENE_RUNS runs after one warm-up each
-// (a run is seconds long).
+// 12 s at 30 fps in gusty wind (the example scene of docs/scenes.md with the leaf preset)
+// prepared and run on a pool of worker threads over every core, as `hedgehog scene` runs it
+// (the workers' start and core load included, the output file not); beside it the baseline,
+// the same 200 falls one after the other in this thread. Medians of SCENE_RUNS runs after one
+// warm-up each (a run is seconds long).
 import { availableParallelism } from 'node:os';
 
 import type { HedgehogCore } from '../core/core.js';
