@@ -21,6 +21,8 @@ export class ComponentSphere {
   private weights = new Float32Array(0);
   private component: Component = 'none';
   private arrows: Float64Array = new Float64Array(0);
+  /** Sample directions whose neighbours are not yet found (found when first coloured). */
+  private pendingDirections: Float64Array | null = null;
 
   constructor() {
     // The sphere's positions, normals and triangles are one GPU copy for both hedgehogs; the
@@ -38,8 +40,18 @@ export class ComponentSphere {
     this.show('none');
   }
 
-  /** New sample directions: each vertex's nearest samples and their blending weights. */
+  /**
+   * New sample directions. Each vertex's nearest samples and their blending weights are found
+   * when the sphere is first coloured by a component (a search over every sample for each of
+   * its 2 145 vertices, ~30 ms, off the path of a design that is only drawn).
+   */
   setDirections(directions: Float64Array): void {
+    this.pendingDirections = directions;
+    this.neighbours = new Int32Array(0);
+    this.recolour();
+  }
+
+  private findNeighbours(directions: Float64Array): void {
     const position = this.mesh.geometry.attributes.position;
     const n = position.count;
     const m = directions.length / 3;
@@ -74,7 +86,6 @@ export class ComponentSphere {
         this.weights[v * NEIGHBOURS + k] = 1 / (best[k] + 1e-4) / sum;
       }
     }
-    this.recolour();
   }
 
   setArrows(arrows: Float64Array): void {
@@ -97,8 +108,12 @@ export class ComponentSphere {
   }
 
   private recolour(): void {
-    if (this.component === 'none' || this.arrows.length === 0 || this.neighbours.length === 0)
-      return;
+    if (this.component === 'none' || this.arrows.length === 0) return;
+    if (this.pendingDirections) {
+      this.findNeighbours(this.pendingDirections);
+      this.pendingDirections = null;
+    }
+    if (this.neighbours.length === 0) return;
     const axis = { x: 0, y: 1, z: 2 }[this.component];
     let largest = 0;
     for (let i = axis; i < this.arrows.length; i += 3)

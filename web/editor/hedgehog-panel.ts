@@ -126,9 +126,8 @@ export class HedgehogPanel {
     this.view.scene.add(this.arrowField.mesh);
     this.body = new THREE.Mesh(
       this.noBody,
-      new THREE.MeshStandardMaterial({
+      new THREE.MeshLambertMaterial({
         color: 0xd9a25b,
-        roughness: 0.8,
         transparent: true,
         opacity: 0.45,
         side: THREE.DoubleSide,

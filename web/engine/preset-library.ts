@@ -72,15 +72,34 @@ export async function loadPreset(
   source: AssetSource,
   name: string,
 ): Promise<LoadedPreset> {
+  // The precomputed file is read while the preset file and its mesh are (three reads at once).
+  const fittedText = source.readText(fittedPresetPath(checkedName(name))).catch(() => null);
   const { spec, mesh, hash } = await loadPresetSources(source, name);
-  let fitted: Design | null;
+  let fitted: Design | null = null;
+  const text = await fittedText;
   try {
-    fitted = readFittedPreset(await source.readText(fittedPresetPath(name)), hash);
+    if (text !== null) fitted = readFittedPreset(text, hash);
   } catch {
-    fitted = null; // not built (a fresh clone before the build), or not a design: computed below
+    fitted = null; // not a design of these inputs: computed below
   }
+  // Not built (a fresh clone before the build), or made from other inputs: computed here.
   const design = fitted ?? presetDesign(core, spec, mesh);
   return { spec, mesh, design, precomputed: fitted !== null };
+}
+
+/**
+ * Starts reading a preset's files (the preset, its mesh, its precomputed design) so that an
+ * asset source that keeps what it read (FetchAssets) has them when loadPreset asks: the
+ * browser's worker calls it on a request that arrives while the core is still compiling.
+ */
+export function prefetchPreset(source: AssetSource, name: string): void {
+  if (!isPresetName(name)) return;
+  const ignore = () => undefined;
+  source.readText(fittedPresetPath(name)).catch(ignore);
+  source
+    .readText(`presets/${name}.json`)
+    .then((text) => source.readText((JSON.parse(text) as PresetSpec).mesh))
+    .catch(ignore);
 }
 
 export async function buildPreset(

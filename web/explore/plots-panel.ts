@@ -34,6 +34,7 @@ export class PlotsPanel {
   private trajectory: PackedTrajectory | null = null;
   private ensemble: EnsembleAnswer | null = null;
   private release: readonly number[] = [0, 0, 0];
+  private rebuildPending = false;
 
   constructor(
     parent: HTMLElement,
@@ -72,7 +73,7 @@ export class PlotsPanel {
     this.element.append(summary, this.body);
     parent.append(this.element);
     this.element.addEventListener('toggle', () => {
-      if (this.element.open) this.rebuild();
+      if (this.element.open) this.scheduleRebuild();
     });
     new ResizeObserver(() => this.resize()).observe(this.body);
   }
@@ -81,13 +82,13 @@ export class PlotsPanel {
   setTrajectory(trajectory: PackedTrajectory, release: readonly number[]): void {
     this.trajectory = trajectory;
     this.release = release;
-    this.rebuild();
+    this.scheduleRebuild();
   }
 
   /** The worlds of the Variations view (null: none shown). */
   setEnsemble(ensemble: EnsembleAnswer | null): void {
     this.ensemble = ensemble;
-    this.rebuild();
+    this.scheduleRebuild();
   }
 
   setPlayhead(seconds: number): void {
@@ -103,7 +104,27 @@ export class PlotsPanel {
     return this.charts.get(key)?.ctx.canvas ?? null;
   }
 
+  /**
+   * Redraws the charts: at once, but the first time (no chart made yet) in a task of its own
+   * just after the next animation frame, so that making five charts (~40 ms) does not hold
+   * back the first design's frame.
+   */
+  private scheduleRebuild(): void {
+    if (this.charts.size > 0) {
+      this.rebuild();
+      return;
+    }
+    if (this.rebuildPending) return;
+    this.rebuildPending = true;
+    requestAnimationFrame(() =>
+      setTimeout(() => {
+        if (this.rebuildPending) this.rebuild();
+      }, 0),
+    );
+  }
+
   private rebuild(): void {
+    this.rebuildPending = false;
     const t = this.trajectory;
     if (!t || !this.element.open) return;
     const n = t.frameCount;
@@ -237,6 +258,7 @@ export class PlotsPanel {
 
   /** t and each quantity with its band, one row a frame. */
   csv(): string {
+    if (this.rebuildPending) this.rebuild(); // the numbers of the latest fall, not the drawn one
     const head = ['t'];
     for (const q of QUANTITIES) head.push(q.key, `${q.key}_p10`, `${q.key}_p90`);
     const rows = [head.join(',')];

@@ -71,9 +71,12 @@ export class PreviewPanel {
     shadowCamera.far = 20;
     scene.add(this.sun, this.sun.target);
 
+    // Lambert shading throughout (the surfaces are matte: the rough standard material they had
+    // looked the same): its programs compile several times faster in software WebGL, where
+    // they are most of the first frame's wait.
     const ground = new THREE.Mesh(
       new THREE.PlaneGeometry(60, 60),
-      new THREE.MeshStandardMaterial({ color: 0xe4ddcf, roughness: 1 }),
+      new THREE.MeshLambertMaterial({ color: 0xe4ddcf }),
     );
     ground.rotation.x = -Math.PI / 2;
     ground.receiveShadow = true;
@@ -104,7 +107,7 @@ export class PreviewPanel {
     );
     this.ghosts = new THREE.InstancedMesh(
       this.geometry,
-      new THREE.MeshStandardMaterial({
+      new THREE.MeshLambertMaterial({
         color: 0x8d6e52,
         transparent: true,
         opacity: 0.22,
@@ -117,7 +120,7 @@ export class PreviewPanel {
     this.ghosts.frustumCulled = false;
     this.body = new THREE.Mesh(
       this.geometry,
-      new THREE.MeshStandardMaterial({ color: 0xc8731f, roughness: 0.7, side: THREE.DoubleSide }),
+      new THREE.MeshLambertMaterial({ color: 0xc8731f, side: THREE.DoubleSide }),
     );
     this.body.castShadow = true;
     this.bodyPivot.add(this.body);

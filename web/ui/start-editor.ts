@@ -11,7 +11,6 @@ import { AUTOSAVE_KEY, ShareActions } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
 import type { TestHook } from './test-hook.js';
 import { linkFromFragment } from '../share/link.js';
-import { installSceneMode } from '../scene-mode/install.js';
 
 /** Whether an autosaved design waits to be restored (unreadable storage: none). */
 function hasAutosave(): boolean {
@@ -101,7 +100,13 @@ export async function startEditor(worker: CoreClient): Promise<void> {
   performance.mark('hedgehog:design-loaded');
   // Autosave only from here on: a refused link or autosave is not written over yet.
   app.onSaved = (design, cursor) => share.autosave(design, cursor);
-  installSceneMode(app, share);
   loading.hidden = true;
+  // The scene mode's code (a tenth of the editor's) loads after the first design is shown.
+  try {
+    const { installSceneMode } = await import('../scene-mode/install.js');
+    installSceneMode(app, share);
+  } catch (error) {
+    app.messages.error(`The scene mode failed to load: ${describeError(error)}`);
+  }
   if (hook) hook.ready = app.snapshot !== null;
 }

@@ -4,6 +4,7 @@ import createHedgehogCore from '../../build/wasm/hedgehog-core.mjs';
 import wasmUrl from '../../build/wasm/hedgehog-core.wasm?url';
 import { HedgehogCore } from '../core/core.js';
 import { DesignSession } from './design-session.js';
+import { prefetchPreset } from '../engine/preset-library.js';
 import { FetchAssets } from './fetch-assets.js';
 import type { Calls, CallType, ReadyMessage, Reply, Request, WorkerErrorInfo } from './protocol.js';
 import { transferablesOf } from './protocol.js';
@@ -15,12 +16,14 @@ function errorInfo(error: unknown): WorkerErrorInfo {
   return { name: 'Error', message: String(error) };
 }
 
+const assets = new FetchAssets(`${scope.location.origin}/`);
+
 async function start(): Promise<DesignSession> {
   const wasm = await createHedgehogCore({ locateFile: () => wasmUrl });
   const core = new HedgehogCore(wasm);
   // No fit is needed to open a preset (their fields are precomputed); the open design's own
   // fitter is prepared after the first reply (prepareEditsAfter).
-  return new DesignSession(core, new FetchAssets(`${scope.location.origin}/`));
+  return new DesignSession(core, assets);
 }
 
 type Handler<K extends CallType> = (
@@ -92,6 +95,9 @@ function prepareEditsAfter(request: Request, reply: Reply): void {
 
 scope.onmessage = (event: MessageEvent<Request>) => {
   const request = event.data;
+  // The page asks for its first preset while the core still compiles: its files are read
+  // meanwhile, not after.
+  if (request.type === 'loadPreset') prefetchPreset(assets, request.name);
   queue = queue.then(async () => {
     let reply: Reply;
     try {
