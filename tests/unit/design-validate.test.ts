@@ -12,6 +12,7 @@ import {
   parseEditText,
 } from '../../web/design/validate.js';
 import { refusal } from '../support/input-error.js';
+import { diag, matrix } from '../support/matrix.js';
 
 type Json = Record<string, unknown>;
 
@@ -98,16 +99,8 @@ describe('parseDesign fills missing keys with their defaults', () => {
       gust: { seed: 0, intensity: [0, 0], band: [0.05, 2] },
     });
     expect(design.body.addedMass).toEqual({
-      translational: [
-        [0, 0, 0],
-        [0, 0, 0],
-        [0, 0, 0],
-      ],
-      rotational: [
-        [0, 0, 0],
-        [0, 0, 0],
-        [0, 0, 0],
-      ],
+      translational: diag(0, 0, 0),
+      rotational: diag(0, 0, 0),
     });
     expect(design.body.meshScale).toBe(1);
     expect(design.sim.start).toBe(0);
@@ -192,121 +185,84 @@ describe('parseDesign normalises', () => {
   });
 
   it('an inertia symmetric to 1e-9 relative is accepted as written', () => {
-    const inertia = [
-      [1e-6, 1e-16, 0],
-      [0, 2e-6, 0],
-      [0, 0, 1e-6],
-    ];
+    const inertia = matrix(1e-6, 1e-16, 0, 0, 2e-6, 0, 0, 0, 1e-6);
     expect(parseDesign(withValue('body.inertia', inertia)).body.inertia).toEqual(inertia);
   });
 });
 
 describe('parseDesign refuses, naming the key path', () => {
+  const spd = 'must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2';
+  const inertiaCases: [string, Json, string, string][] = (
+    [
+      ['asymmetric', matrix(1, 0.1, 0, 0, 1, 0, 0, 0, 1), 'not symmetric'],
+      ['indefinite', matrix(1, 2, 0, 2, 1, 0, 0, 0, 1), 'not positive definite'],
+      ['negative', diag(-1, -1, -1), 'not positive definite'],
+      ['singular', diag(1, 1, 0), 'not positive definite'],
+      ['zero', diag(0, 0, 0), 'not positive definite'],
+    ] as const
+  ).map(([what, inertia, reason]) => [
+    `${what} inertia`,
+    withValue('body.inertia', inertia),
+    'body.inertia',
+    `${reason}, ${spd}`,
+  ]);
+
+  /** What, the input, the key path refused and the message after "path: ". */
   const cases: [string, Json, string, string][] = [
     // the document
-    [
-      'format',
-      withValue('format', 'hedgehog-trajectory'),
-      'format: expected "hedgehog-design"',
-      'format',
-    ],
+    ['format', withValue('format', 'hedgehog-trajectory'), 'format', 'expected "hedgehog-design"'],
     [
       'version',
       withValue('version', 2),
-      'version: unsupported version 2 (this Hedgehog reads version 1)',
       'version',
+      'unsupported version 2 (this Hedgehog reads version 1)',
     ],
-    [
-      'version type',
-      withValue('version', '1'),
-      'version: expected a number, got a string',
-      'version',
-    ],
-    ['name type', withValue('name', 5), 'name: expected a string, got a number', 'name'],
+    ['version type', withValue('version', '1'), 'version', 'expected a number, got a string'],
+    ['name type', withValue('name', 5), 'name', 'expected a string, got a number'],
     // wrong types
-    ['body type', withValue('body', 'leaf'), 'body: expected an object, got a string', 'body'],
-    ['body null', withValue('body', null), 'body: expected an object, got null', 'body'],
-    [
-      'gravity type',
-      withValue('gravity', 'down'),
-      'gravity: expected an array, got a string',
-      'gravity',
-    ],
-    [
-      'a string "NaN"',
-      withValue('lambda', 'NaN'),
-      'lambda: expected a number, got a string',
-      'lambda',
-    ],
-    [
-      'null number',
-      withValue('sim.ground', null),
-      'sim.ground: expected a number, got null',
-      'sim.ground',
-    ],
-    [
-      'boolean',
-      withValue('air.density', true),
-      'air.density: expected a number, got a boolean',
-      'air.density',
-    ],
-    ['force type', withValue('force', []), 'force: expected an object, got an array', 'force'],
-    [
-      'mesh type',
-      withValue('body.mesh', 3),
-      'body.mesh: expected a string, got a number',
-      'body.mesh',
-    ],
-    [
-      'mesh empty',
-      withValue('body.mesh', ''),
-      'body.mesh: expected a non-empty string or null',
-      'body.mesh',
-    ],
-    [
-      'history type',
-      withValue('history', {}),
-      'history: expected an array, got an object',
-      'history',
-    ],
+    ['body type', withValue('body', 'leaf'), 'body', 'expected an object, got a string'],
+    ['body null', withValue('body', null), 'body', 'expected an object, got null'],
+    ['gravity type', withValue('gravity', 'down'), 'gravity', 'expected an array, got a string'],
+    ['a string "NaN"', withValue('lambda', 'NaN'), 'lambda', 'expected a number, got a string'],
+    ['null number', withValue('sim.ground', null), 'sim.ground', 'expected a number, got null'],
+    ['boolean', withValue('air.density', true), 'air.density', 'expected a number, got a boolean'],
+    ['force type', withValue('force', []), 'force', 'expected an object, got an array'],
+    ['mesh type', withValue('body.mesh', 3), 'body.mesh', 'expected a string, got a number'],
+    ['mesh empty', withValue('body.mesh', ''), 'body.mesh', 'expected a non-empty string or null'],
+    ['history type', withValue('history', {}), 'history', 'expected an array, got an object'],
     // non-finite numbers
-    ['NaN', withValue('lambda', NaN), 'lambda: not a finite number', 'lambda'],
+    ['NaN', withValue('lambda', NaN), 'lambda', 'not a finite number'],
     [
       'Infinity',
       withValue('body.mass', Infinity),
-      'body.mass: not a finite number, must be in [1e-07, 1000] kg',
       'body.mass',
+      'not a finite number, must be in [1e-07, 1000] kg',
     ],
     [
       '-Infinity in a vector',
       withValue('air.wind', [0, -Infinity, 0]),
-      'air.wind[1]: not a finite number, must be of length at most 100 m/s',
       'air.wind[1]',
+      'not a finite number, must be of length at most 100 m/s',
     ],
     [
       'NaN in the inertia',
       withValue('body.inertia.2', [0, 0, NaN]),
-      'body.inertia[2][2]: not a finite number, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
       'body.inertia[2][2]',
+      `not a finite number, ${spd}`,
     ],
     [
       'NaN in a coefficient',
       withValue('force.coefficients.5', [0, NaN, 0]),
-      'force.coefficients[5][1]: not a finite number',
       'force.coefficients[5][1]',
+      'not a finite number',
     ],
     // wrong array lengths
-    [
-      'vector length',
-      withValue('air.wind', [0, 0]),
-      'air.wind: expected 3 numbers, got 2',
-      'air.wind',
-    ],
+    ['vector length', withValue('air.wind', [0, 0]), 'air.wind', 'expected 3 numbers, got 2'],
     [
       'quaternion length',
       withValue('initial.orientation', [0, 0, 1]),
-      'initial.orientation: expected 4 numbers, got 3',
       'initial.orientation',
+      'expected 4 numbers, got 3',
     ],
     [
       'inertia rows',
@@ -314,172 +270,112 @@ describe('parseDesign refuses, naming the key path', () => {
         [1, 0, 0],
         [0, 1, 0],
       ]),
-      'body.inertia: expected 3 rows, got 2',
       'body.inertia',
+      'expected 3 rows, got 2',
     ],
     [
       'inertia row length',
       withValue('body.inertia.1', [0, 1]),
-      'body.inertia[1]: expected 3 numbers, got 2',
       'body.inertia[1]',
+      'expected 3 numbers, got 2',
     ],
     [
       'coefficient rows',
       withValue('torque.coefficients', [[0, 0, 0]]),
-      'torque.coefficients: expected 9 rows (degree 2), got 1',
       'torque.coefficients',
+      'expected 9 rows (degree 2), got 1',
     ],
     [
       'coefficient row length',
       withValue('torque.coefficients.3', [0, 0, 0, 0]),
-      'torque.coefficients[3]: expected 3 numbers, got 4',
       'torque.coefficients[3]',
+      'expected 3 numbers, got 4',
     ],
     [
       'origin rows',
       withValue('origin.force', []),
-      'origin.force: expected 9 rows (degree 2), got 0',
       'origin.force',
+      'expected 9 rows (degree 2), got 0',
     ],
     // the body
     [
       'zero mass',
       withValue('body.mass', 0),
-      'body.mass: 0 is out of range, must be in [1e-07, 1000] kg',
       'body.mass',
+      '0 is out of range, must be in [1e-07, 1000] kg',
     ],
     [
       'negative mass',
       withValue('body.mass', -0.002),
-      'body.mass: -0.002 is out of range, must be in [1e-07, 1000] kg',
       'body.mass',
-    ],
-    [
-      'asymmetric inertia',
-      withValue('body.inertia', [
-        [1, 0.1, 0],
-        [0, 1, 0],
-        [0, 0, 1],
-      ]),
-      'body.inertia: not symmetric, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
-      'body.inertia',
-    ],
-    [
-      'indefinite inertia',
-      withValue('body.inertia', [
-        [1, 2, 0],
-        [2, 1, 0],
-        [0, 0, 1],
-      ]),
-      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
-      'body.inertia',
-    ],
-    [
-      'negative inertia',
-      withValue('body.inertia', [
-        [-1, 0, 0],
-        [0, -1, 0],
-        [0, 0, -1],
-      ]),
-      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
-      'body.inertia',
-    ],
-    [
-      'singular inertia',
-      withValue('body.inertia', [
-        [1, 0, 0],
-        [0, 1, 0],
-        [0, 0, 0],
-      ]),
-      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
-      'body.inertia',
-    ],
-    [
-      'zero inertia',
-      withValue('body.inertia', [
-        [0, 0, 0],
-        [0, 0, 0],
-        [0, 0, 0],
-      ]),
-      'body.inertia: not positive definite, must be symmetric positive definite, principal values in [1e-18, 1000] kg m^2',
-      'body.inertia',
+      '-0.002 is out of range, must be in [1e-07, 1000] kg',
     ],
     // ranges
-    ['degree range', withValue('degree', 61), 'degree: out of range 0..60', 'degree'],
-    ['degree integer', withValue('degree', 2.5), 'degree: expected an integer, got 2.5', 'degree'],
-    ['samples range', withValue('samples', 0), 'samples: out of range 1..100000', 'samples'],
+    ['degree range', withValue('degree', 61), 'degree', 'out of range 0..60'],
+    ['degree integer', withValue('degree', 2.5), 'degree', 'expected an integer, got 2.5'],
+    ['samples range', withValue('samples', 0), 'samples', 'out of range 1..100000'],
     [
       'negative lambda',
       withValue('lambda', -1),
-      'lambda: -1 is out of range, must be in [0, 1000000]',
       'lambda',
+      '-1 is out of range, must be in [0, 1000000]',
     ],
     [
       'negative density',
       withValue('air.density', -1),
-      'air.density: -1 is out of range, must be in [0, 1500] kg/m^3',
       'air.density',
+      '-1 is out of range, must be in [0, 1500] kg/m^3',
     ],
     [
       'negative rotational drag',
       withValue('air.rotationalDrag', [0, -1e-7, 0]),
-      'air.rotationalDrag[1]: -1e-07 is out of range, must be in [0, 1000] m^5',
       'air.rotationalDrag[1]',
+      '-1e-07 is out of range, must be in [0, 1000] m^5',
     ],
     [
       'zero quaternion',
       withValue('initial.orientation', [0, 0, 0, 0]),
-      'initial.orientation: [0, 0, 0, 0] is the zero quaternion, must be a unit quaternion',
       'initial.orientation',
+      '[0, 0, 0, 0] is the zero quaternion, must be a unit quaternion',
     ],
     [
       'zero duration',
       withValue('sim.duration', 0),
-      'sim.duration: 0 is out of range, must be in (0, 3600] s',
       'sim.duration',
+      '0 is out of range, must be in (0, 3600] s',
     ],
     [
       'long duration',
       withValue('sim.duration', 3601),
-      'sim.duration: 3601 is out of range, must be in (0, 3600] s',
       'sim.duration',
+      '3601 is out of range, must be in (0, 3600] s',
     ],
-    [
-      'zero fps',
-      withValue('sim.fps', 0),
-      'sim.fps: 0 is out of range, must be in (0, 1000] 1/s',
-      'sim.fps',
-    ],
+    ['zero fps', withValue('sim.fps', 0), 'sim.fps', '0 is out of range, must be in (0, 1000] 1/s'],
     [
       'high fps',
       withValue('sim.fps', 1001),
-      'sim.fps: 1001 is out of range, must be in (0, 1000] 1/s',
       'sim.fps',
+      '1001 is out of range, must be in (0, 1000] 1/s',
     ],
-    [
-      'zero dt',
-      withValue('sim.dt', 0),
-      'sim.dt: 0 is out of range, must be in [1e-06, 0.1] s',
-      'sim.dt',
-    ],
+    ['zero dt', withValue('sim.dt', 0), 'sim.dt', '0 is out of range, must be in [1e-06, 0.1] s'],
     [
       'dt above the table (0.1 s)',
       withValue('sim.dt', 0.2),
-      'sim.dt: 0.2 is out of range, must be in [1e-06, 0.1] s',
       'sim.dt',
+      '0.2 is out of range, must be in [1e-06, 0.1] s',
     ],
     // origin and history
     [
       'origin missing',
       withValue('origin', undefined),
-      'origin: required when history is not empty',
       'origin',
+      'required when history is not empty',
     ],
     [
       'origin half missing',
       withValue('origin.torque', undefined),
-      'origin.torque: required when history is not empty',
       'origin.torque',
+      'required when history is not empty',
     ],
     [
       'index out of range',
@@ -487,29 +383,27 @@ describe('parseDesign refuses, naming the key path', () => {
         'history',
         [0, 1, 2, 500].map((i) => ({ field: 'force', op: 'reset', indices: [i] })),
       ),
-      'history[3].indices[0]: out of range 0..499',
       'history[3].indices[0]',
+      'out of range 0..499',
     ],
     [
       'unknown operation',
       withValue('history.0.op', 'explode'),
-      'history[0].op: unknown operation "explode" (expected scale, rotate, set, smooth, reset or params)',
       'history[0].op',
+      'unknown operation "explode" (expected scale, rotate, set, smooth, reset or params)',
     ],
     [
       'unknown field',
       withValue('history.0.field', 'lift'),
-      'history[0].field: unknown field "lift" (expected "force" or "torque")',
       'history[0].field',
+      'unknown field "lift" (expected "force" or "torque")',
     ],
-    [
-      'entry type',
-      withValue('history', [7]),
-      'history[0]: expected an object, got a number',
-      'history[0]',
-    ],
+    ['entry type', withValue('history', [7]), 'history[0]', 'expected an object, got a number'],
+    ...inertiaCases,
   ];
-  it.each(cases)('%s', (_what, input, message, path) => expectRefused(input, message, path));
+  it.each(cases)('%s', (_what, input, path, reason) =>
+    expectRefused(input, `${path}: ${reason}`, path),
+  );
 
   it('a degree-30 file one row short', () => {
     const input = designInput(30);
@@ -566,161 +460,129 @@ describe('parseEdit', () => {
     expect(entry.angle).toBe(-0.5);
   });
 
+  /** What, the edit, the key path refused and the message after "path: ". */
   const cases: [string, Json | null, string, string][] = [
-    [
-      'factor 0',
-      edit({ op: 'scale', factor: 0 }),
-      'edit.factor: must be in [1e-6, 1e6]',
-      'edit.factor',
-    ],
-    [
-      'factor 1e12',
-      edit({ op: 'scale', factor: 1e12 }),
-      'edit.factor: must be in [1e-6, 1e6]',
-      'edit.factor',
-    ],
-    [
-      'negative factor',
-      edit({ op: 'scale', factor: -2 }),
-      'edit.factor: must be in [1e-6, 1e6]',
-      'edit.factor',
-    ],
-    [
-      'factor NaN',
-      edit({ op: 'scale', factor: NaN }),
-      'edit.factor: not a finite number',
-      'edit.factor',
-    ],
+    ['factor 0', edit({ op: 'scale', factor: 0 }), 'edit.factor', 'must be in [1e-6, 1e6]'],
+    ['factor 1e12', edit({ op: 'scale', factor: 1e12 }), 'edit.factor', 'must be in [1e-6, 1e6]'],
+    ['negative factor', edit({ op: 'scale', factor: -2 }), 'edit.factor', 'must be in [1e-6, 1e6]'],
+    ['factor NaN', edit({ op: 'scale', factor: NaN }), 'edit.factor', 'not a finite number'],
     [
       'factor "2"',
       edit({ op: 'scale', factor: '2' }),
-      'edit.factor: expected a number, got a string',
       'edit.factor',
+      'expected a number, got a string',
     ],
-    ['factor missing', edit({ op: 'scale' }), 'edit.factor: required by "scale"', 'edit.factor'],
+    ['factor missing', edit({ op: 'scale' }), 'edit.factor', 'required by "scale"'],
     [
       'zero axis',
       edit({ op: 'rotate', axis: [0, 0, 0], angle: 1 }),
-      'edit.axis: must not be the zero vector',
       'edit.axis',
+      'must not be the zero vector',
     ],
     [
       'short axis',
       edit({ op: 'rotate', axis: [0, 1], angle: 1 }),
-      'edit.axis: expected 3 numbers, got 2',
       'edit.axis',
+      'expected 3 numbers, got 2',
     ],
     [
       'infinite angle',
       edit({ op: 'rotate', axis: [0, 1, 0], angle: Infinity }),
-      'edit.angle: not a finite number',
       'edit.angle',
+      'not a finite number',
     ],
     [
       'angle missing',
       edit({ op: 'rotate', axis: [0, 1, 0] }),
-      'edit.angle: required by "rotate"',
       'edit.angle',
+      'required by "rotate"',
     ],
     [
       'vector NaN',
       edit({ op: 'set', vector: [1, NaN, 0] }),
-      'edit.vector[1]: not a finite number',
       'edit.vector[1]',
+      'not a finite number',
     ],
     [
       'strength above 1',
       edit({ op: 'smooth', strength: 1.5 }),
-      'edit.strength: must be in [0, 1]',
       'edit.strength',
+      'must be in [0, 1]',
     ],
     [
       'negative strength',
       edit({ op: 'smooth', strength: -0.1 }),
-      'edit.strength: must be in [0, 1]',
       'edit.strength',
+      'must be in [0, 1]',
     ],
     [
       'empty selection',
       edit({ op: 'reset', indices: [] }),
-      'edit.indices: must not be empty (select at least one sample)',
       'edit.indices',
+      'must not be empty (select at least one sample)',
     ],
     [
       'index out of range',
       edit({ op: 'reset', indices: [499, 500] }),
-      'edit.indices[1]: out of range 0..499',
       'edit.indices[1]',
+      'out of range 0..499',
     ],
     [
       'negative index',
       edit({ op: 'reset', indices: [-1] }),
-      'edit.indices[0]: out of range 0..499',
       'edit.indices[0]',
+      'out of range 0..499',
     ],
     [
       'fractional index',
       edit({ op: 'reset', indices: [1.5] }),
-      'edit.indices[0]: expected an integer, got 1.5',
       'edit.indices[0]',
+      'expected an integer, got 1.5',
     ],
     [
       'duplicate index',
       edit({ op: 'reset', indices: [12, 3, 12] }),
-      'edit.indices[2]: duplicate index 12',
       'edit.indices[2]',
+      'duplicate index 12',
     ],
     [
       'indices missing',
       { field: 'force', op: 'reset' },
-      'edit.indices: required: the selected sample indices',
       'edit.indices',
+      'required: the selected sample indices',
     ],
     [
       'weights length',
       edit({ op: 'reset', weights: [1] }),
-      'edit.weights: expected 2 numbers (one per index), got 1',
       'edit.weights',
+      'expected 2 numbers (one per index), got 1',
     ],
-    [
-      'zero weight',
-      edit({ op: 'reset', weights: [1, 0] }),
-      'edit.weights[1]: must be in (0, 1]',
-      'edit.weights[1]',
-    ],
+    ['zero weight', edit({ op: 'reset', weights: [1, 0] }), 'edit.weights[1]', 'must be in (0, 1]'],
     [
       'weight above 1',
       edit({ op: 'reset', weights: [1.5, 1] }),
-      'edit.weights[0]: must be in (0, 1]',
       'edit.weights[0]',
+      'must be in (0, 1]',
     ],
     [
       'negative lambda',
       edit({ op: 'reset', lambda: -1 }),
-      'edit.lambda: -1 is out of range, must be in [0, 1000000]',
       'edit.lambda',
+      '-1 is out of range, must be in [0, 1000000]',
     ],
     [
       'unknown operation',
       edit({ op: 'explode' }),
-      'edit.op: unknown operation "explode" (expected scale, rotate, set, smooth, reset or params)',
       'edit.op',
+      'unknown operation "explode" (expected scale, rotate, set, smooth, reset or params)',
     ],
-    [
-      'op missing',
-      edit({}),
-      'edit.op: required: one of scale, rotate, set, smooth, reset',
-      'edit.op',
-    ],
-    [
-      'field missing',
-      { op: 'reset', indices: [1] },
-      'edit.field: required: "force" or "torque"',
-      'edit.field',
-    ],
-    ['not an object', null, 'edit: expected an object, got null', 'edit'],
+    ['op missing', edit({}), 'edit.op', 'required: one of scale, rotate, set, smooth, reset'],
+    ['field missing', { op: 'reset', indices: [1] }, 'edit.field', 'required: "force" or "torque"'],
+    ['not an object', null, 'edit', 'expected an object, got null'],
   ];
-  it.each(cases)('refuses %s', (_what, input, message, path) => refused(input, message, path));
+  it.each(cases)('refuses %s', (_what, input, path, reason) =>
+    refused(input, `${path}: ${reason}`, path),
+  );
 
   it('checks indices against the design’s samples, under the given path', () => {
     const error = refusal(() => parseEdit(edit({ op: 'reset' }), 4, 'op'));

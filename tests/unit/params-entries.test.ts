@@ -12,6 +12,7 @@ import { designToJson } from '../../web/design/serialize.js';
 import type { Design, HistoryEntry, ParamsEntry } from '../../web/design/types.js';
 import { parseDesign, parseDesignText, parseEdit } from '../../web/design/validate.js';
 import { decodeLink, encodeLink } from '../../web/share/link.js';
+import { refusal } from '../support/input-error.js';
 
 /** A small design with a history of one field edit and the given entry at index 1. */
 function withEntry(entry: unknown): unknown {
@@ -27,15 +28,8 @@ function consistent(entry: { set: Record<string, unknown> } & Record<string, unk
   return design;
 }
 
-function refusal(input: unknown): InputError {
-  try {
-    parseDesign(input);
-  } catch (error) {
-    expect(error).toBeInstanceOf(InputError);
-    return error as InputError;
-  }
-  throw new Error('accepted');
-}
+/** The InputError parseDesign refuses `input` with. */
+const designRefusal = (input: unknown): InputError => refusal(() => parseDesign(input));
 
 describe('a params entry in a design', () => {
   const bad: [string, unknown, string, string][] = [
@@ -165,7 +159,7 @@ describe('a params entry in a design', () => {
   ];
   for (const [what, entry, path, message] of bad) {
     it(`refuses ${what}, naming ${path}`, () => {
-      const error = refusal(withEntry(entry));
+      const error = designRefusal(withEntry(entry));
       expect(error.path).toBe(path);
       expect(error.message).toContain(`${path}: `);
       expect(error.message).toContain(message);
@@ -177,7 +171,7 @@ describe('a params entry in a design', () => {
     const design = input as { history: unknown[]; sim: Record<string, number> };
     design.history.push({ op: 'params', set: { 'sim.dt': 0.001 }, from: { 'sim.dt': 1e-6 } });
     design.sim.duration = 3600;
-    const error = refusal(input);
+    const error = designRefusal(input);
     expect(error.path).toBe('history[1].set["sim.dt"]');
     expect(error.message).toContain('steps in a run');
   });
