@@ -6,17 +6,7 @@ import type { ImportOptions } from '../engine/mesh-import.js';
 
 // The views' types live in design/view-model.ts; re-exported for the modules that still
 // import them from here.
-export type {
-  BodyMesh,
-  FieldArrows,
-  HistoryView,
-  Loaded,
-  MeshSummary,
-  PackedTrajectory,
-  ParameterView,
-  PreviewSnapshot,
-  Snapshot,
-} from '../design/view-model.js';
+export type * from '../design/view-model.js';
 
 /** An imported mesh this browser keeps (the autosave's), for a link that names it. */
 export interface LocalMesh {
