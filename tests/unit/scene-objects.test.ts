@@ -11,6 +11,8 @@ import { scaledDesign, sizeFactors } from '../../web/scene/scaling.js';
 import type { Scene } from '../../web/scene/scene.js';
 import { parseScene } from '../../web/scene/validate.js';
 
+import { exampleScene } from '../support/example-scene.js';
+
 function leafLike() {
   const d = defaultDesign(4, 50);
   d.name = 'leaf';
@@ -37,19 +39,17 @@ function leafLike() {
   return d;
 }
 
+/** The example scene of docs/scenes.md with two leaves, 300 objects released over [1, 6] s. */
 function scene(overrides: Record<string, unknown> = {}): Scene {
-  return parseScene({
-    designs: [{ design: leafLike(), weight: 3 }, { design: { ...leafLike(), name: 'other' } }],
-    emitter: { shape: 'box', center: [0, 4, 0], size: [3, 0.5, 2] },
-    count: 300,
-    release: [1, 6],
-    seed: 7,
-    variation: { tilt: 30, yaw: 180, spin: 2, throw: 0.3, size: 0.15 },
-    air: { wind: [1.5, 0, 0], gust: { seed: 3, intensity: [0.8, 0.3] } },
-    duration: 12,
-    fps: 30,
-    ...overrides,
-  }).scene;
+  const designs = [{ design: leafLike(), weight: 3 }, { design: { ...leafLike(), name: 'other' } }];
+  return parseScene(
+    exampleScene(designs, {
+      emitter: { shape: 'box', center: [0, 4, 0], size: [3, 0.5, 2] },
+      count: 300,
+      release: [1, 6],
+      ...overrides,
+    }),
+  ).scene;
 }
 
 describe('splitmix64', () => {

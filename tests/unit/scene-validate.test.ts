@@ -1,8 +1,6 @@
 // Scene files (formats.md "Scene file") refused with the key path of the bad value, designs
 // named by file read through the caller's reader (its own path in the message), unknown keys
 // listed; the defaults of a minimal scene.
-import { readFileSync } from 'node:fs';
-
 import { describe, expect, it } from 'vitest';
 
 import { defaultDesign } from '../../web/design/defaults.js';
@@ -10,6 +8,8 @@ import { designToJson } from '../../web/design/serialize.js';
 import { MAX_SCENE_COUNT } from '../../web/scene/scene.js';
 import { checkSceneObjects, parseScene } from '../../web/scene/validate.js';
 import type { DesignFiles } from '../../web/scene/validate.js';
+
+import { exampleSceneText } from '../support/example-scene.js';
 
 const designText = designToJson(defaultDesign());
 const files: DesignFiles = {
@@ -21,17 +21,9 @@ const files: DesignFiles = {
   },
 };
 
-/** The example scene file of docs/scenes.md, its inline design the default design. */
-const docsExample = (() => {
-  const text = readFileSync(new URL('../../docs/scenes.md', import.meta.url), 'utf8');
-  const block = /## The file\n\n```json\n([^`]*)```/.exec(text);
-  if (!block) throw new Error('docs/scenes.md: no example scene file under "## The file"');
-  return block[1].replace('{ "…inline design…" }', designText);
-})();
-
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- the cases poke at raw JSON
 function sceneInput(): any {
-  return JSON.parse(docsExample);
+  return JSON.parse(exampleSceneText(designText));
 }
 
 describe('a valid scene', () => {

@@ -31,6 +31,8 @@ import { scaledDesign } from '../../web/scene/scaling.js';
 import type { BodyKind } from '../../web/scene/scene.js';
 import { parseScene } from '../../web/scene/validate.js';
 
+import { exampleScene } from '../support/example-scene.js';
+
 let core: HedgehogCore;
 let leaf: Design;
 let sphere: Design;
@@ -40,23 +42,22 @@ beforeAll(async () => {
   sphere = await buildPreset(core, publicAssets, 'sphere');
 });
 
+/** The example scene of docs/scenes.md, smaller: 9 leaves and spheres over 5 s. */
 function sceneInput(overrides: Record<string, unknown> = {}) {
-  return {
+  const designs = [
+    { design: leaf, weight: 2 },
+    { design: sphere, weight: 1 },
+  ];
+  return exampleScene(designs, {
     name: 'yard',
-    designs: [
-      { design: leaf, weight: 2 },
-      { design: sphere, weight: 1 },
-    ],
     emitter: { shape: 'box', center: [0, 3, 0], size: [2, 0.5, 2] },
     count: 9,
     release: [0, 1.5],
     seed: 11,
     variation: { tilt: 30, yaw: 180, spin: 1, throw: 0.3, size: 0.2 },
-    air: { wind: [1.5, 0, 0], gust: { seed: 3, intensity: [0.8, 0.3] } },
     duration: 5,
-    fps: 30,
     ...overrides,
-  };
+  });
 }
 
 async function run(overrides: Record<string, unknown> = {}): Promise<SceneRun> {
