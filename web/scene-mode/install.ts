@@ -21,6 +21,8 @@ export interface SceneTestHook {
     runs: number;
     /** The last scene history step's words. */
     step: string;
+    /** The scene history's cursor: the steps kept before it (0: the starting scene). */
+    cursor: number;
     status: string;
   };
   handleScreen(name: 'centre' | 'size'): { x: number; y: number };
@@ -64,6 +66,7 @@ export function installSceneMode(app: App, share: ShareActions): SceneMode {
         lastRunMs: mode.lastRunMs,
         runs: mode.runs,
         step: mode.doc.history().labels[mode.doc.history().cursor],
+        cursor: mode.doc.history().cursor,
         status: document.getElementById('scene-status')?.textContent ?? '',
       }),
       handleScreen: (name) => page(mode.view.handleScreen(name))!,

@@ -13,10 +13,13 @@ import { parseJsonText } from '../design/json-text.js';
 import { motionStats } from '../design/stats.js';
 import { PRESET_NAMES } from '../engine/preset-library.js';
 import { Playback } from '../preview/playback.js';
+import { transportBar } from '../preview/playback-controls.js';
 import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
 import type { SceneRun } from '../scene/run.js';
 import type { SceneFile, SceneFileDesign } from '../scene/scene-document.js';
 import { SceneDocument, sceneFileJson, withValue } from '../scene/scene-document.js';
+import { openedDesignFiles } from '../scene/design-files.js';
+import type { DesignFiles } from '../scene/validate.js';
 import { parseScene } from '../scene/validate.js';
 import { originFingerprint } from '../share/link.js';
 import {
@@ -28,6 +31,7 @@ import {
 import type { App } from '../ui/app.js';
 import { describeError } from '../ui/messages.js';
 import type { ShareActions } from '../ui/share-actions.js';
+import { fileInput } from '../ui/share-actions.js';
 import { ScenePanel, valueAtPath } from './scene-panel.js';
 import { SceneCancelled, ScenePool } from './scene-pool.js';
 import { SceneView } from './scene-view.js';
@@ -40,9 +44,25 @@ const RESIMULATE_MS = 250;
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
-/** The editable scene file of a checked scene's inline designs. */
-function fileOfParsed(input: unknown): SceneFile {
-  const { scene } = parseScene(input);
+/** Design files larger than this are refused before they are read (as the editor's own). */
+const MAX_DESIGN_FILE_BYTES = 50 * 1024 * 1024;
+
+/** A dropped or picked file is a scene file: a .json whose first 4 KB name the format. */
+async function isSceneFile(file: File): Promise<boolean> {
+  if (!/\.json$/i.test(file.name)) return false;
+  const head = await file.slice(0, 4096).text();
+  return /"format"\s*:\s*"hedgehog-scene"/.test(head);
+}
+
+/** A design file's text (a file too large refused). */
+async function readDesignFile(file: File): Promise<string> {
+  if (file.size > MAX_DESIGN_FILE_BYTES) throw new Error('larger than 50 MB');
+  return file.text();
+}
+
+/** The editable scene file of a checked scene (its named designs read from `designs`). */
+function fileOfParsed(input: unknown, files?: DesignFiles): SceneFile {
+  const { scene } = parseScene(input, files);
   const { designs, ...rest } = scene;
   return {
     ...rest,
@@ -139,7 +159,9 @@ export class SceneMode {
     this.playback.onChange(() => this.view.showTime(this.playback.time));
     this.addMenuItems();
     this.installKeys();
-    this.installDrop();
+    // A scene file dropped or opened (with the design files it names) opens as the scene;
+    // other files go on to the editor as before.
+    this.share.addFilesHandler((files) => this.openFiles(files));
     this.chainSaved();
     this.changed(this.doc.file, false);
     requestAnimationFrame((t) => this.tick(t));
@@ -443,22 +465,66 @@ export class SceneMode {
     );
   }
 
+  /**
+   * Files dropped or picked together: where one is a scene file, it opens with the others as
+   * the design files it names by path (design-files.ts, docs/scenes.md). False where none is
+   * a scene (they go on to the editor); true where one was, opened or refused with a message.
+   */
+  async openFiles(files: File[]): Promise<boolean> {
+    const scenes: File[] = [];
+    for (const file of files) if (await isSceneFile(file)) scenes.push(file);
+    if (scenes.length === 0) return false;
+    if (scenes.length > 1) {
+      this.app.messages.error(
+        `${scenes.map((f) => f.name).join(', ')} are all scene files: open one scene at a ` +
+          `time, with the design files it names. The scene is unchanged.`,
+      );
+      return true;
+    }
+    const [scene] = scenes;
+    const others = files.filter((f) => f !== scene);
+    try {
+      const input = parseJsonText(await scene.text(), 'scene');
+      const designs = await openedDesignFiles(input, scene, others, readDesignFile, PRESET_NAMES);
+      const opened = designs.used.length
+        ? ` with ${designs.used.map((f) => f.name).join(', ')}`
+        : '';
+      this.openSceneValue(input, scene.name, designs, opened);
+    } catch (error) {
+      this.refusedScene(scene.name, error);
+    }
+    return true;
+  }
+
   /** Opens a scene file's text (designs inline); a bad file leaves the scene as it was. */
   openSceneText(text: string, fileName: string): boolean {
-    let file: SceneFile;
     try {
-      file = fileOfParsed(parseJsonText(text, 'scene'));
+      return this.openSceneValue(parseJsonText(text, 'scene'), fileName);
     } catch (error) {
-      const reason = error instanceof InputError ? error.message : describeError(error);
-      this.app.messages.error(
-        `${fileName} is not a scene this editor can open: ${reason}. The scene is unchanged.`,
-      );
+      this.refusedScene(fileName, error);
       return false;
     }
+  }
+
+  private refusedScene(fileName: string, error: unknown): void {
+    const reason = error instanceof InputError ? error.message : describeError(error);
+    this.app.messages.error(
+      `${fileName} is not a scene this editor can open: ${reason}. The scene is unchanged.`,
+    );
+  }
+
+  /** A parsed scene file opened as one step (its named designs read from `designs`). */
+  private openSceneValue(
+    input: unknown,
+    fileName: string,
+    designs?: DesignFiles,
+    opened = '',
+  ): boolean {
+    const file = fileOfParsed(input, designs);
     if (!this.tryChange(`opened ${fileName}`, () => file)) return false;
     this.linked = null;
     this.setActive(true);
-    this.app.messages.info(`Opened the scene ${fileName}.`);
+    this.app.messages.info(`Opened the scene ${fileName}${opened}.`);
     return true;
   }
 
@@ -482,16 +548,12 @@ export class SceneMode {
       this.app.messages.error(`No scene link could be made: ${describeError(error)}`);
       return;
     }
-    history.replaceState(null, '', url);
-    const kb = (url.length / 1024).toFixed(1);
-    try {
-      await navigator.clipboard.writeText(url);
-      this.app.messages.info(
-        `Scene link copied (${kb} KB): the settings and every design with its history.`,
-      );
-    } catch {
-      this.app.messages.info(`The scene link (${kb} KB) is in the address bar.`);
-    }
+    const { kb, copied } = await this.share.putLink(url);
+    this.app.messages.info(
+      copied
+        ? `Scene link copied (${kb} KB): the settings and every design with its history.`
+        : `The scene link (${kb} KB) is in the address bar.`,
+    );
   }
 
   /** Opens a scene link; false (a message, the scene unchanged) for a bad one. */
@@ -542,38 +604,30 @@ export class SceneMode {
   }
 
   private addMenuItems(): void {
-    const items = document.querySelector('#file-menu .file-menu-items');
-    const menu = byId<HTMLDetailsElement>('file-menu');
-    if (!items) return;
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.accept = '.json,application/json';
-    input.id = 'scene-file-input';
-    input.hidden = true;
-    input.addEventListener('change', () => {
-      const file = input.files?.[0];
-      input.value = '';
-      if (file) void file.text().then((text) => this.openSceneText(text, file.name));
-    });
-    const item = (id: string, label: string, title: string, run: () => void) => {
-      const b = document.createElement('button');
-      b.id = id;
-      b.textContent = label;
-      b.title = title;
-      b.addEventListener('click', () => {
-        menu.open = false;
-        run();
-      });
-      return b;
-    };
-    const rule = document.createElement('hr');
-    items.append(
-      rule,
+    const input = fileInput(
+      'scene-file-input',
+      '.json,application/json',
+      (files) => {
+        void this.openFiles(files).then((taken) => {
+          if (!taken) {
+            const names = files.map((f) => f.name).join(', ');
+            this.app.messages.error(
+              `${names}: no scene file (a scene file names "format": "hedgehog-scene"). The scene is unchanged.`,
+            );
+          }
+        });
+      },
+      true,
+    );
+    const item = (id: string, label: string, title: string, run: () => void) =>
+      this.share.menuItem(id, label, title, run);
+    this.share.addMenuItems(
+      document.createElement('hr'),
       input,
       item(
         'scene-open',
         'Open scene…',
-        'Open a scene file (designs inline), or drop it on the page',
+        'Open a scene file, with the design files it names (pick them together), or drop them on the page',
         () => input.click(),
       ),
       item(
@@ -638,65 +692,16 @@ export class SceneMode {
     );
   }
 
-  /** A dropped scene file opens as the scene; other files go on to the editor's handler. */
-  private installDrop(): void {
-    window.addEventListener(
-      'drop',
-      (event) => {
-        const file = event.dataTransfer?.files[0];
-        if (!file || !/\.json$/i.test(file.name)) return;
-        event.preventDefault();
-        event.stopImmediatePropagation();
-        void file.text().then((text) => {
-          if (/"format"\s*:\s*"hedgehog-scene"/.test(text.slice(0, 4096)))
-            this.openSceneText(text, file.name);
-          else void this.share.openDesignText(text, file.name);
-        });
-      },
-      { capture: true },
-    );
-  }
-
   private buildTransport(): HTMLElement {
     const bar = document.createElement('div');
     bar.className = 'playback scene-off';
     bar.id = 'scene-playback';
-    const play = document.createElement('button');
-    play.id = 'scene-play';
-    play.title = 'Play or pause the scene (Space)';
-    const scrub = document.createElement('input');
-    scrub.type = 'range';
-    scrub.className = 'scrub';
-    scrub.id = 'scene-scrub';
-    scrub.min = '0';
-    scrub.step = 'any';
-    const time = document.createElement('output');
-    const speed = document.createElement('select');
-    for (const s of [0.25, 0.5, 1, 2]) speed.add(new Option(`${s}×`, String(s), s === 1, s === 1));
-    const loop = document.createElement('input');
-    loop.type = 'checkbox';
-    loop.checked = this.playback.loop;
-    const loopLabel = document.createElement('label');
-    loopLabel.append(loop, 'loop');
     const frame = document.createElement('button');
     frame.id = 'scene-frame';
     frame.textContent = 'Frame';
     frame.title = 'Aim the camera at the emitter and every landing';
     frame.addEventListener('click', () => this.view.frameAll());
-    bar.append(play, scrub, time, speed, loopLabel, frame);
-    play.addEventListener('click', () => this.playback.toggle());
-    scrub.addEventListener('input', () => {
-      this.playback.playing = false;
-      this.playback.seek(Number(scrub.value));
-    });
-    speed.addEventListener('change', () => (this.playback.speed = Number(speed.value)));
-    loop.addEventListener('change', () => (this.playback.loop = loop.checked));
-    this.playback.onChange(() => {
-      play.textContent = this.playback.playing ? '❚❚' : '▶';
-      scrub.max = String(this.playback.length);
-      if (document.activeElement !== scrub) scrub.value = String(this.playback.time);
-      time.textContent = `${this.playback.time.toFixed(2)} / ${this.playback.length.toFixed(2)} s`;
-    });
+    transportBar(bar, this.playback, { prefix: 'scene-', what: 'the scene', extras: [frame] });
     return bar;
   }
 

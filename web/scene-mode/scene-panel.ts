@@ -5,6 +5,7 @@
 import type { SceneFile } from '../scene/scene-document.js';
 import { MAX_SCENE_COUNT } from '../scene/scene.js';
 import { VARIATION_LIMITS } from '../scene/validate.js';
+import { fileInput } from '../ui/share-actions.js';
 import { DESIGN_COLOURS } from './scene-view.js';
 
 /** A setting's key path in the scene file (`emitter.center.1`) and its new value. */
@@ -210,23 +211,15 @@ export class ScenePanel {
       if (addPreset.value) actions.addPreset(addPreset.value);
       addPreset.value = '';
     });
-    const fileInput = el('input', {
-      type: 'file',
-      accept: '.json,application/json',
-      hidden: true,
-      id: 'scene-add-file-input',
-    });
-    fileInput.addEventListener('change', () => {
-      const file = fileInput.files?.[0];
-      fileInput.value = '';
-      if (file) actions.addFile(file);
-    });
+    const input = fileInput('scene-add-file-input', '.json,application/json', ([file]) =>
+      actions.addFile(file),
+    );
     const addFile = el('button', { id: 'scene-add-file', title: 'Add a design file' }, '+ File…');
-    addFile.addEventListener('click', () => fileInput.click());
+    addFile.addEventListener('click', () => input.click());
     this.root.append(
       el('h3', {}, 'Designs'),
       this.designs,
-      el('div', { className: 'scene-row' }, addCurrent, addPreset, addFile, fileInput),
+      el('div', { className: 'scene-row' }, addCurrent, addPreset, addFile, input),
     );
 
     this.shape = el('select', { id: 'scene-emitter-shape' });

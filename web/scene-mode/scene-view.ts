@@ -55,6 +55,8 @@ export class SceneView {
   private readonly gizmo = new THREE.Group();
   private readonly handles: Record<Handle, THREE.Mesh>;
   private emitter: Emitter | null = null;
+  /** The emitter's wireframe (its extent is framed by frameAll). */
+  private emitterFrame: THREE.Object3D | null = null;
   private dragging: Handle | null = null;
   private readonly streakGeometry = new THREE.BufferGeometry();
   private readonly streaks: THREE.LineSegments;
@@ -174,6 +176,7 @@ export class SceneView {
       size = new THREE.Vector3();
     }
     frame.position.set(cx, cy, cz);
+    this.emitterFrame = frame;
     // The emitter's shadow on the ground: where it stands over the yard.
     const foot = frame.clone();
     foot.position.y = 0.01;
@@ -308,11 +311,13 @@ export class SceneView {
     this.view.markDirty();
   }
 
-  /** Frames the emitter and where the bodies land. */
+  /** Frames the emitter (all of it) and where the bodies land. */
   frameAll(): void {
     this.sizeHandles();
     const box = new THREE.Box3();
     if (this.emitter) box.expandByPoint(new THREE.Vector3(...this.emitter.center));
+    // The whole emitter (a disk's rim, a box's corners), so that its handles are in view.
+    if (this.emitterFrame) box.union(new THREE.Box3().setFromObject(this.emitterFrame));
     for (const p of this.poses) {
       const o = (p.frames - 1) * 7;
       if (o >= 0) box.expandByPoint(new THREE.Vector3(p.pose[o], p.pose[o + 1], p.pose[o + 2]));

@@ -33,6 +33,43 @@ const MESH_EXTENSIONS = /\.(obj|stl|gltf|glb|ply|fbx|3ds|dae|3mf|blend|usdz?|off
 /** An imported mesh is autosaved beside the link when its JSON is at most this long. */
 const MAX_AUTOSAVED_MESH = 3_000_000;
 
+/**
+ * Files opened together (a drop, a file picker): a handler that takes them returns true; one
+ * that does not (they are not its kind) false, and the next is asked.
+ */
+export type FilesHandler = (files: File[]) => Promise<boolean>;
+
+/** A hidden file input calling `open` with the files picked (the input is cleared). */
+export function fileInput(
+  id: string,
+  accept: string,
+  open: (files: File[]) => void,
+  multiple = false,
+): HTMLInputElement {
+  const input = document.createElement('input');
+  input.type = 'file';
+  input.accept = accept;
+  input.id = id;
+  input.hidden = true;
+  input.multiple = multiple;
+  input.addEventListener('change', () => {
+    const files = Array.from(input.files ?? []);
+    input.value = '';
+    if (files.length > 0) open(files);
+  });
+  return input;
+}
+
+/** A button running `run` when clicked. */
+function button(id: string, label: string, title: string, run: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.id = id;
+  b.textContent = label;
+  b.title = title;
+  b.addEventListener('click', run);
+  return b;
+}
+
 /** The autosave's copy of an imported mesh (links never hold one). */
 interface SavedMesh {
   name: string;
@@ -46,6 +83,11 @@ export class ShareActions {
   private saved = '';
   /** Whether the last link made left an imported mesh out (it stays local). */
   private leftMeshOut = false;
+  /** Asked first for files dropped or opened (the scene mode's scene files). */
+  private readonly handlers: FilesHandler[] = [];
+  /** The File menu and its items. */
+  private menu: HTMLDetailsElement | null = null;
+  private menuItems: HTMLElement | null = null;
 
   constructor(private readonly app: App) {
     this.buildButtons();
@@ -85,21 +127,27 @@ export class ShareActions {
       this.app.messages.error(`No link could be made: ${describeError(error)}`);
       return;
     }
-    history.replaceState(null, '', url);
-    const kb = (url.length / 1024).toFixed(1);
     const local = this.leftMeshOut
       ? ' The imported mesh stays on this computer: elsewhere a box of the same mass and ' +
         'inertia stands in for it (send the saved design file to share the mesh).'
       : '';
+    const { kb, copied } = await this.putLink(url);
+    this.app.messages.info(
+      copied
+        ? `Link copied (${kb} KB): it holds the design and its history.${local}`
+        : `The link (${kb} KB) is in the address bar; the clipboard was not available.${local}`,
+    );
+  }
+
+  /** A link to the address bar and the clipboard: its size in KB, whether it was copied. */
+  async putLink(url: string): Promise<{ kb: string; copied: boolean }> {
+    history.replaceState(null, '', url);
+    const kb = (url.length / 1024).toFixed(1);
     try {
       await navigator.clipboard.writeText(url);
-      this.app.messages.info(
-        `Link copied (${kb} KB): it holds the design and its history.${local}`,
-      );
+      return { kb, copied: true };
     } catch {
-      this.app.messages.info(
-        `The link (${kb} KB) is in the address bar; the clipboard was not available.${local}`,
-      );
+      return { kb, copied: false };
     }
   }
 
@@ -217,6 +265,21 @@ export class ShareActions {
     }
   }
 
+  /** Asks `handler` first, before this editor's own, for files dropped or opened. */
+  addFilesHandler(handler: FilesHandler): void {
+    this.handlers.push(handler);
+  }
+
+  /**
+   * Files dropped or picked together: the first handler that takes them (a scene file with
+   * its designs), else the first file as a design file or a mesh.
+   */
+  async openFiles(files: File[]): Promise<void> {
+    if (files.length === 0) return;
+    for (const handler of this.handlers) if (await handler(files)) return;
+    await this.openFile(files[0]);
+  }
+
   async openFile(file: File): Promise<void> {
     if (MESH_EXTENSIONS.test(file.name)) {
       await this.importMesh(file);
@@ -317,34 +380,12 @@ export class ShareActions {
   private buildButtons(): void {
     const toolbar = document.getElementById('toolbar');
     if (!toolbar) return;
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.accept = '.json,application/json';
-    input.id = 'file-input';
-    input.hidden = true;
-    input.addEventListener('change', () => {
-      const file = input.files?.[0];
-      input.value = '';
-      if (file) void this.openFile(file);
+    const input = fileInput('file-input', '.json,application/json', (files) => {
+      void this.openFiles(files);
     });
-    const meshInput = document.createElement('input');
-    meshInput.type = 'file';
-    meshInput.accept = '.obj,.stl,.glb,.gltf';
-    meshInput.id = 'mesh-input';
-    meshInput.hidden = true;
-    meshInput.addEventListener('change', () => {
-      const file = meshInput.files?.[0];
-      meshInput.value = '';
-      if (file) void this.importMesh(file);
+    const meshInput = fileInput('mesh-input', '.obj,.stl,.glb,.gltf', ([file]) => {
+      void this.importMesh(file);
     });
-    const button = (id: string, label: string, title: string, run: () => void) => {
-      const b = document.createElement('button');
-      b.id = id;
-      b.textContent = label;
-      b.title = title;
-      b.addEventListener('click', run);
-      return b;
-    };
     // "Copy link" on the toolbar; files and exports in a small "File" menu beside it.
     const menu = document.createElement('details');
     menu.className = 'file-menu';
@@ -354,11 +395,10 @@ export class ShareActions {
     summary.title = 'Open, save and export (you can also drop a design file on the page)';
     const items = document.createElement('div');
     items.className = 'file-menu-items';
+    this.menu = menu;
+    this.menuItems = items;
     const item = (id: string, label: string, title: string, run: () => void) =>
-      button(id, label, title, () => {
-        menu.open = false;
-        run();
-      });
+      this.menuItem(id, label, title, run);
     items.append(
       item('open-file', 'Open design…', 'Open a design file (or drop it on the page)', () =>
         input.click(),
@@ -399,15 +439,28 @@ export class ShareActions {
     toolbar.insertBefore(group, toolbar.querySelector('.spacer'));
   }
 
+  /** A File menu item: it closes the menu and runs. */
+  menuItem(id: string, label: string, title: string, run: () => void): HTMLButtonElement {
+    return button(id, label, title, () => {
+      if (this.menu) this.menu.open = false;
+      run();
+    });
+  }
+
+  /** Appends items (and rules, hidden inputs) to the File menu. */
+  addMenuItems(...nodes: HTMLElement[]): void {
+    this.menuItems?.append(...nodes);
+  }
+
   private installDrop(): void {
     window.addEventListener('dragover', (event) => {
       if (event.dataTransfer?.types.includes('Files')) event.preventDefault();
     });
     window.addEventListener('drop', (event) => {
-      const file = event.dataTransfer?.files[0];
-      if (!file) return;
+      const files = Array.from(event.dataTransfer?.files ?? []);
+      if (files.length === 0) return;
       event.preventDefault();
-      void this.openFile(file);
+      void this.openFiles(files);
     });
   }
 }
