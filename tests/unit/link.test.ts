@@ -16,6 +16,7 @@ import { parseDesign } from '../../web/design/validate.js';
 import { deflateSync } from 'fflate';
 
 import { smallDesign } from '../support/small-design.js';
+import { diag } from '../support/matrix.js';
 
 /** The small design (tests/support/small-design.ts) with wind, drag and four edits. */
 function goldenDesign(): Design {
@@ -92,11 +93,7 @@ function paramsDesign(): Design {
     lambda: 0.25,
     body: {
       addedMass: {
-        translational: [
-          [1e-4, 0, 0],
-          [0, 3e-4, 0],
-          [0, 0, 1e-4],
-        ],
+        translational: diag(1e-4, 3e-4, 1e-4),
       },
       meshScale: 1.5,
     },

@@ -13,6 +13,7 @@ import type { Design, HistoryEntry, ParamsEntry } from '../../web/design/types.j
 import { parseDesign, parseDesignText, parseEdit } from '../../web/design/validate.js';
 import { decodeLink, encodeLink } from '../../web/share/link.js';
 import { refusal } from '../support/input-error.js';
+import { diag } from '../support/matrix.js';
 
 /** A small design with a history of one field edit and the given entry at index 1. */
 function withEntry(entry: unknown): unknown {
@@ -92,11 +93,7 @@ describe('a params entry in a design', () => {
       {
         op: 'params',
         set: {
-          'body.addedMass.translational': [
-            [1, 0, 0],
-            [0, -1, 0],
-            [0, 0, 1],
-          ],
+          'body.addedMass.translational': diag(1, -1, 1),
         },
       },
       'history[1].set["body.addedMass.translational"]',
@@ -292,11 +289,7 @@ describe('links and new keys', () => {
       air: { gust: { intensity: [0.4, 0.1], seed: 3 } },
       body: {
         addedMass: {
-          translational: [
-            [1e-4, 0, 0],
-            [0, 2e-4, 0],
-            [0, 0, 1e-4],
-          ],
+          translational: diag(1e-4, 2e-4, 1e-4),
         },
       },
       sim: { start: 1.5 },
