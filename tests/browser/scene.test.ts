@@ -6,37 +6,14 @@
 import { copyFile, mkdir, readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { validateBytes } from 'gltf-validator';
-import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { openEditor, ROOT, screenshot, settle } from './harness.js';
 import { drag, sampleNear, sharedChromium } from './helpers.js';
+import { dragFrom, sceneState, simulated } from './scene-helpers.js';
 
 const { browser, url } = sharedChromium();
 
-type SceneState = NonNullable<Window['__hedgehogScene']> extends { state(): infer S } ? S : never;
-
-const state = (page: Page) =>
-  page.evaluate(() => window.__hedgehogScene!.state()) as Promise<SceneState>;
-
-async function simulated(page: Page, objects: number): Promise<void> {
-  await page.waitForFunction(
-    (n) => {
-      const s = window.__hedgehogScene!.state();
-      return !s.running && s.objects === n;
-    },
-    objects,
-    { timeout: 90_000 },
-  );
-  await settle(page);
-}
-
-async function dragFrom(page: Page, from: { x: number; y: number }, dx: number, dy: number) {
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 12; i++)
-    await page.mouse.move(from.x + (dx * i) / 12, from.y + (dy * i) / 12);
-  await page.mouse.up();
-}
+const state = sceneState;
 
 /** The JSON chunk of a .glb. */
 function glbJson(glb: Buffer): {
