@@ -225,12 +225,10 @@ describe('the drawn path as a CSV', () => {
     expect(path.rows).toBeLessThan(points.length / 3);
     expect(() => checkPathStart(path, GROUND, 'drawn path')).not.toThrow();
     sketch.rows.forEach((r, i) => {
-      expect(path.t[i]).toBeCloseTo(r.t, 6);
-      expect(path.position[3 * i]).toBeCloseTo(r.x, 6);
-      expect(path.position[3 * i + 1]).toBeCloseTo(r.y, 6);
-      expect(path.position[3 * i + 2]).toBeCloseTo(r.z, 6);
+      expect(path.t[i]).toBe(r.t);
+      expect([...path.position.subarray(3 * i, 3 * i + 3)]).toEqual([r.x, r.y, r.z]);
     });
     // The stroke's end is the path's end.
-    expect(path.position[3 * (path.rows - 1) + 1]).toBeCloseTo(0.2, 6);
+    expect(path.position[3 * (path.rows - 1) + 1]).toBeCloseTo(0.2, 12);
   });
 });

@@ -1,16 +1,20 @@
 // "Explore and steer" (issue 10) in the editor: the Variations view (many worlds from
 // perturbed starts, in the preview), the plots under it, "land here" (a click on the ground)
-// and "follow a path" (a CSV dropped on the preview, or File ▾ → Follow path…). The solves run
+// and "follow a path" (a CSV dropped on the preview, or File ▾ → Follow path…, or a path drawn
+// over the preview with "Draw path": path-sketch.ts times it by the fall). The solves run
 // on the solve worker (solve-client.ts); their answers are committed through the core
 // worker's design document (`commitEntries`: one undo step, refused if the design changed
 // meanwhile), so undo, links and autosave take them as any edit.
-import { Vector3 } from 'three';
+import { Raycaster, Vector2, Vector3 } from 'three';
 import type { Snapshot } from '../design/view-model.js';
 import type { Progress } from '../steer/budget.js';
 import type { App } from '../ui/app.js';
 import { describeError } from '../ui/messages.js';
+import { checkPathStart, parseTargetPath } from '../steer/path-csv.js';
 import './explore.css';
 import { adoptionSet } from './ensemble-worlds.js';
+import { facingNormal, heightClock, pathCsv, rayOnPlane, sketchPath } from './path-sketch.js';
+import type { PathRow, Vec3 } from './path-sketch.js';
 import { PlotsPanel } from './plots-panel.js';
 import { SolveCancelledError, SolveClient } from './solve-client.js';
 import type { SolveJob } from './solve-client.js';
@@ -32,6 +36,8 @@ const ENSEMBLE_DEBOUNCE_MS = 250;
 const CLICK_SLOP = 5;
 /** m: the drawn ground's half-size; a target beyond it is off the ground. */
 const GROUND_HALF = 30;
+/** CSS px: a stroke pressed this close to the fall's start begins exactly at the start. */
+const START_SNAP = 12;
 export const MAX_PATH_BYTES = 20 * 1024 * 1024;
 
 const SPREAD_SLIDERS = [
@@ -62,6 +68,8 @@ export class Explore {
   ensemble: { answer: EnsembleAnswer; basis: SolveInput['basis'] } | null = null;
   lastLand: (LandAnswer & { target: { x: number; z: number; time?: number } }) | null = null;
   lastFollow: FollowAnswer | null = null;
+  /** The last drawn path handed to the follow solve (its rows), or null. */
+  lastSketch: { rows: PathRow[]; csv: string } | null = null;
   /** Worlds being worked out, and whether another round is wanted after them. */
   private ensembleJob: SolveJob<EnsembleAnswer> | null = null;
   private ensembleAgain = false;
@@ -69,12 +77,22 @@ export class Explore {
   /** The one land or follow solve under way. */
   private steering: SolveJob<unknown> | null = null;
   private landArmed = false;
+  private drawArmed = false;
+  /** The stroke under way: its points (world), the plane drawn on, the orbit's state before. */
+  private stroke: {
+    pointerId: number;
+    points: Vec3[];
+    start: Vec3;
+    normal: Vec3;
+    orbitWas: boolean;
+  } | null = null;
   private readonly spread: Record<SpreadKey, number> & { seed: number; gusts: boolean };
   private readonly ui: {
     variations: HTMLButtonElement;
     controls: HTMLDivElement;
     readout: HTMLSpanElement;
     land: HTMLButtonElement;
+    draw: HTMLButtonElement;
     landTime: HTMLInputElement;
     status: HTMLSpanElement;
     progress: HTMLProgressElement;
@@ -124,6 +142,14 @@ export class Explore {
       textContent: 'Follow path…',
       title: 'A target path as CSV (t,px,py,pz[,qx,qy,qz,qw]); or drop the file on the preview',
     });
+    const draw = element('button', {
+      id: 'draw-path',
+      className: 'toggle',
+      textContent: 'Draw path',
+      title:
+        'Then drag down over the preview from where the fall starts: the path is drawn on the upright plane through the start facing you, timed by the current fall’s heights, and followed (Esc: stop)',
+    });
+    draw.setAttribute('aria-pressed', 'false');
     const status = element('span', { className: 'explore-status', id: 'explore-status' });
     const progress = element('progress', { id: 'explore-progress', max: 1, value: 0 });
     progress.hidden = true;
@@ -133,7 +159,7 @@ export class Explore {
     fileInput.hidden = true;
     const at = element('label', { className: 'explore-time', title: landTime.title });
     at.append('at', landTime, 's');
-    bar.append(variations, land, at, follow, status, progress, cancel, fileInput);
+    bar.append(variations, land, at, follow, draw, status, progress, cancel, fileInput);
 
     const controls = element('div', { className: 'explore-variations', id: 'variations-controls' });
     controls.hidden = true;
@@ -196,6 +222,7 @@ export class Explore {
       controls,
       readout,
       land,
+      draw,
       landTime,
       status,
       progress,
@@ -206,6 +233,7 @@ export class Explore {
     variations.addEventListener('click', () => this.setVariations(!this.overlay.visible));
     land.addEventListener('click', () => this.armLand(!this.landArmed));
     follow.addEventListener('click', () => fileInput.click());
+    draw.addEventListener('click', () => this.armDraw(!this.drawArmed));
     fileInput.addEventListener('change', () => {
       const file = fileInput.files?.[0];
       fileInput.value = '';
@@ -322,6 +350,7 @@ export class Explore {
   // ---- Land here --------------------------------------------------------------------------
 
   armLand(on: boolean): void {
+    if (on && this.drawArmed) this.armDraw(false);
     this.landArmed = on;
     this.ui.land.setAttribute('aria-pressed', String(on));
     this.app.preview.view.container.classList.toggle('explore-aiming', on);
@@ -406,6 +435,128 @@ export class Explore {
       );
       this.status(`path RMS ${cm(answer.rmsBefore)} → ${cm(answer.rmsAfter)}`);
     }
+    return answer;
+  }
+
+  get isDrawArmed(): boolean {
+    return this.drawArmed;
+  }
+
+  // ---- Draw path --------------------------------------------------------------------------
+
+  /** Turns "Draw path" on or off (off abandons a stroke under way). */
+  armDraw(on: boolean): void {
+    if (on && this.landArmed) this.armLand(false);
+    if (!on && this.stroke) this.endStroke(false);
+    this.drawArmed = on;
+    this.ui.draw.setAttribute('aria-pressed', String(on));
+    this.app.preview.view.container.classList.toggle('explore-aiming', on);
+    if (on) this.showWholeFall();
+    if (on) this.status('Drag down from where it starts to draw its path (Esc: stop).');
+    else this.status('');
+  }
+
+  /** A left press over the preview with "Draw path" on: a stroke starts, orbiting stops. */
+  private beginStroke(e: PointerEvent): void {
+    const snapshot = this.app.snapshot;
+    const trajectory = snapshot?.trajectory;
+    if (!snapshot || !trajectory || trajectory.frameCount < 1) return;
+    const camera = this.app.preview.view.camera;
+    const look = camera.getWorldDirection(new Vector3());
+    const normal = facingNormal([look.x, look.y, look.z]);
+    if (!normal) {
+      this.app.messages.error(
+        'The camera looks straight down: orbit it to look at the fall from the side to draw its path.',
+      );
+      return;
+    }
+    const f = trajectory.frames;
+    const orbit = this.app.preview.orbit;
+    this.stroke = {
+      pointerId: e.pointerId,
+      points: [],
+      start: [f[1], f[2], f[3]],
+      normal,
+      orbitWas: orbit.enabled,
+    };
+    orbit.enabled = false;
+    try {
+      this.app.preview.view.surface.setPointerCapture(e.pointerId);
+    } catch {
+      // No capture (a synthetic event): the stroke still follows moves over the preview.
+    }
+    e.preventDefault();
+    this.extendStroke(e);
+    // Pressed on the body's start: the path starts there (the release point kept).
+    const view = this.app.preview.view;
+    const r = view.container.getBoundingClientRect();
+    const s = view.toScreen(new Vector3(f[1], f[2], f[3]));
+    if (Math.hypot(e.clientX - r.left - s.x, e.clientY - r.top - s.y) <= START_SNAP) {
+      this.stroke.points[0] = this.stroke.start;
+    }
+  }
+
+  /** The point under the pointer on the stroke's plane, added to the stroke (drawn live). */
+  private extendStroke(e: PointerEvent): void {
+    const stroke = this.stroke;
+    if (!stroke) return;
+    const view = this.app.preview.view;
+    const r = view.container.getBoundingClientRect();
+    const ndc = new Vector2(
+      ((e.clientX - r.left) / r.width) * 2 - 1,
+      1 - ((e.clientY - r.top) / r.height) * 2,
+    );
+    const ray = new Raycaster();
+    ray.setFromCamera(ndc, view.camera);
+    const o = ray.ray.origin;
+    const d = ray.ray.direction;
+    const p = rayOnPlane([o.x, o.y, o.z], [d.x, d.y, d.z], stroke.start, stroke.normal);
+    if (!p) return;
+    stroke.points.push(p);
+    this.marks.setPath(Float64Array.from(stroke.points.flat()));
+  }
+
+  /** Ends the stroke (orbiting as before); `follow`: the drawn path is followed. */
+  private endStroke(follow: boolean): void {
+    const stroke = this.stroke;
+    if (!stroke) return;
+    this.stroke = null;
+    this.app.preview.orbit.enabled = stroke.orbitWas;
+    const surface = this.app.preview.view.surface;
+    if (surface.hasPointerCapture(stroke.pointerId)) {
+      surface.releasePointerCapture(stroke.pointerId);
+    }
+    if (!follow) {
+      this.marks.setPath(null);
+      return;
+    }
+    void this.followStroke(stroke.points);
+  }
+
+  /** The drawn points timed by the current fall, checked as a CSV is, and followed. */
+  async followStroke(points: readonly Vec3[]): Promise<FollowAnswer | null> {
+    const snapshot = this.app.snapshot;
+    if (!snapshot) return null;
+    const ground = snapshot.params.sim.ground;
+    const t = snapshot.trajectory;
+    const sketch = sketchPath(points, heightClock(t.frames, t.frameCount), { ground });
+    if (!sketch.ok) {
+      this.marks.setPath(null);
+      this.app.messages.error(sketch.message);
+      return null;
+    }
+    const csv = pathCsv(sketch.rows);
+    try {
+      checkPathStart(parseTargetPath(csv, 'drawn path'), ground, 'drawn path');
+    } catch (error) {
+      this.marks.setPath(null);
+      this.app.messages.error(`${describeError(error)}. The design is unchanged.`);
+      return null;
+    }
+    this.lastSketch = { rows: sketch.rows, csv };
+    this.armDraw(false);
+    const answer = await this.followText(csv, 'drawn path');
+    if (!answer) this.marks.setPath(null);
     return answer;
   }
 
@@ -495,8 +646,27 @@ export class Explore {
       return { x: e.clientX - r.left, y: e.clientY - r.top };
     };
     surface.addEventListener('pointerdown', (e) => {
-      if (e.button === 0) down = local(e);
+      if (e.button === 0 && !this.drawArmed) down = local(e);
     });
+    // "Draw path": the press is taken before the orbit controls see it (capture, on the
+    // container), so they are off for the whole stroke.
+    view.container.addEventListener(
+      'pointerdown',
+      (e) => {
+        if (this.drawArmed && e.button === 0 && !this.stroke && e.target === surface) {
+          this.beginStroke(e);
+        }
+      },
+      { capture: true },
+    );
+    surface.addEventListener('pointermove', (e) => {
+      if (this.stroke?.pointerId === e.pointerId) this.extendStroke(e);
+    });
+    const strokeEnds = (follow: boolean) => (e: PointerEvent) => {
+      if (this.stroke?.pointerId === e.pointerId) this.endStroke(follow);
+    };
+    surface.addEventListener('pointerup', strokeEnds(true));
+    surface.addEventListener('pointercancel', strokeEnds(false));
     surface.addEventListener('pointermove', (e) => {
       if (!this.overlay.visible || e.buttons !== 0) return;
       const p = local(e);
@@ -520,6 +690,7 @@ export class Explore {
     });
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.landArmed) this.armLand(false);
+      if (e.key === 'Escape' && this.drawArmed) this.armDraw(false);
     });
   }
 
@@ -596,6 +767,13 @@ export interface ExploreHook {
   /** CSS px of the page of a world point in the preview. */
   screenOf(x: number, y: number, z: number): { x: number; y: number };
   lastFollow(): Omit<FollowAnswer, 't' | 'position'> | null;
+  /** Whether "Draw path" is on, and the points of the target path drawn in the preview. */
+  drawArmed(): boolean;
+  pathPoints(): number;
+  /** The rows of the last drawn path handed to the follow solve. */
+  lastSketch(): PathRow[] | null;
+  /** The preview camera's position (an orbit moves it). */
+  cameraPosition(): [number, number, number];
 }
 
 declare global {
@@ -654,6 +832,13 @@ export function installExploreHook(explore: Explore): void {
         entries: f.entries,
         ms: f.ms,
       };
+    },
+    drawArmed: () => explore.isDrawArmed,
+    pathPoints: () => explore.marks.pathPoints,
+    lastSketch: () => explore.lastSketch?.rows ?? null,
+    cameraPosition: () => {
+      const p = explore.overlay.viewOf().camera.position;
+      return [p.x, p.y, p.z];
     },
   };
 }

@@ -198,9 +198,11 @@ export function sketchPath(
   return { ok: true, rows, dropped: { rising, thinned } };
 }
 
-/** The rows as a path CSV (formats.md: header t,px,py,pz; µs and µm). */
+/**
+ * The rows as a path CSV (formats.md: header t,px,py,pz), every number written exactly (a
+ * stroke begun on the start keeps the release point to the last bit).
+ */
 export function pathCsv(rows: readonly PathRow[]): string {
-  const n = (v: number) => String(Number(v.toFixed(6)));
-  const lines = rows.map((r) => `${n(r.t)},${n(r.x)},${n(r.y)},${n(r.z)}`);
+  const lines = rows.map((r) => `${r.t},${r.x},${r.y},${r.z}`);
   return `t,px,py,pz\n${lines.join('\n')}\n`;
 }

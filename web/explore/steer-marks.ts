@@ -1,6 +1,7 @@
 // What "land here" and "follow a path" draw in the preview: the target on the ground (a ring
 // and a short post, so it reads from any side) with the closest landing found where the
-// target was not reached, and the target path (a dashed polyline, in place) beside the fall.
+// target was not reached, and the target path (a polyline, in place) beside the fall: the
+// followed path, or the stroke of "Draw path" as it is drawn.
 import * as THREE from 'three';
 import { PolylineBuffer } from '../render/line-buffers.js';
 import type { View } from '../render/view.js';
@@ -63,6 +64,11 @@ export class SteerMarks {
       });
     }
     this.view.markDirty();
+  }
+
+  /** How many points of the target path are drawn (0 where it is hidden). */
+  get pathPoints(): number {
+    return this.path.line.visible ? this.path.count : 0;
   }
 }
 

@@ -185,6 +185,11 @@ export class PreviewPanel {
     this.view.markDirty();
   }
 
+  /** The camera's orbit controls (explore's "Draw path" suspends them while a path is drawn). */
+  get orbit(): OrbitControls {
+    return this.controls;
+  }
+
   setFollow(follow: boolean): void {
     this.follow = follow;
     if (follow) {
