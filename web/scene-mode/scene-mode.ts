@@ -31,7 +31,7 @@ import {
 import type { App } from '../ui/app.js';
 import { describeError } from '../ui/messages.js';
 import type { ShareActions } from '../ui/share-actions.js';
-import { fileInput } from '../ui/share-actions.js';
+import { button, fileInput } from '../ui/share-actions.js';
 import { ScenePanel, valueAtPath } from './scene-panel.js';
 import { SceneCancelled, ScenePool } from './scene-pool.js';
 import { SceneView } from './scene-view.js';
@@ -696,11 +696,12 @@ export class SceneMode {
     const bar = document.createElement('div');
     bar.className = 'playback scene-off';
     bar.id = 'scene-playback';
-    const frame = document.createElement('button');
-    frame.id = 'scene-frame';
-    frame.textContent = 'Frame';
-    frame.title = 'Aim the camera at the emitter and every landing';
-    frame.addEventListener('click', () => this.view.frameAll());
+    const frame = button(
+      'scene-frame',
+      'Frame',
+      'Aim the camera at the emitter and every landing',
+      () => this.view.frameAll(),
+    );
     transportBar(bar, this.playback, { prefix: 'scene-', what: 'the scene', extras: [frame] });
     return bar;
   }

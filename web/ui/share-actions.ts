@@ -61,7 +61,12 @@ export function fileInput(
 }
 
 /** A button running `run` when clicked. */
-function button(id: string, label: string, title: string, run: () => void): HTMLButtonElement {
+export function button(
+  id: string,
+  label: string,
+  title: string,
+  run: () => void,
+): HTMLButtonElement {
   const b = document.createElement('button');
   b.id = id;
   b.textContent = label;
