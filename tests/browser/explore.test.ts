@@ -37,6 +37,22 @@ async function waitEnsemble(page: Page) {
   return (await page.evaluate(() => window.__hedgehogExplore!.ensemble()))!;
 }
 
+/**
+ * Waits for the message line to match (a dropped file is read before its solve starts, so
+ * the workers can be idle before the answer comes); the last message where it never does.
+ */
+async function messageMatching(page: Page, pattern: RegExp): Promise<void> {
+  await page
+    .waitForFunction(
+      (source) => new RegExp(source).test(window.__hedgehog!.message()),
+      pattern.source,
+      {
+        timeout: 30_000,
+      },
+    )
+    .catch(() => undefined);
+}
+
 const lastPosition = (frames: number[]) => {
   const o = frames.length - STRIDE;
   return { x: frames[o + 1], y: frames[o + 2], z: frames[o + 3] };
@@ -196,10 +212,12 @@ describe('explore and steer', () => {
 
     // A bad file first: a message naming the problem; the design and its history unchanged.
     await drop('bad.csv', 't,px,py\n0,0,1\n0.1,0,0.9\n');
+    await messageMatching(page, /pz|column/);
     await settleAll(page);
     expect(await page.evaluate(() => window.__hedgehog!.message())).toMatch(/pz|column/);
     expect((await page.evaluate(() => window.__hedgehog!.history())).entries.length).toBe(0);
     await drop('nan.csv', 't,px,py,pz\n0,0,1,0\n0.1,NaN,0.9,0\n');
+    await messageMatching(page, /NaN|finite/);
     await settleAll(page);
     expect(await page.evaluate(() => window.__hedgehog!.message())).toMatch(/NaN|finite/);
     expect((await page.evaluate(() => window.__hedgehog!.history())).entries.length).toBe(0);
