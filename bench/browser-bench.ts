@@ -121,6 +121,27 @@ async function editRoundtripMs(page: Page, playing: boolean): Promise<number[]> 
   );
 }
 
+/** Types `value` into the parameters panel's input `#id` and commits it (Enter), as a user. */
+async function typeParameter(page: Page, id: string, value: string): Promise<void> {
+  const input = page.locator(`#${id}`);
+  await input.click();
+  await input.fill(value);
+  await input.press('Enter');
+  await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+}
+
+/**
+ * Every term of the model on (issue 8): the leaf as loaded has its mesh's added mass and
+ * rotational lift; wind (1.5, 0, 0.5) m/s and gusts σ = (0.8, 0.3) m/s are typed in the panel.
+ */
+async function everyTermOn(page: Page): Promise<void> {
+  await typeParameter(page, 'param-wind-0', '1.5');
+  await typeParameter(page, 'param-wind-2', '0.5');
+  await typeParameter(page, 'param-gustIntensity-0', '0.8');
+  await typeParameter(page, 'param-gustIntensity-1', '0.3');
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+}
+
 /** Bodies of the scene-mode playback figure (issue 9, targets.md). */
 const SCENE_BODIES = 200;
 
@@ -172,6 +193,10 @@ async function browserFigures(): Promise<Record<string, unknown>> {
     await page.keyboard.press('Control+z');
     await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
     const playing = await editRoundtripMs(page, true);
+    await page.keyboard.press('Control+z');
+    await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+    await everyTermOn(page);
+    const full = await editRoundtripMs(page, false);
     const scene = await scenePlayFps(browser, url);
     const machine = await page.evaluate(() => ({
       cores: navigator.hardwareConcurrency,
@@ -183,6 +208,10 @@ async function browserFigures(): Promise<Record<string, unknown>> {
         [...paused].sort((a, b) => a - b)[Math.floor(0.9 * paused.length)],
       ),
       edit_roundtrip_playing_ms: round(median(playing)),
+      edit_roundtrip_full_ms: round(median(full)),
+      edit_roundtrip_full_p90_ms: round(
+        [...full].sort((a, b) => a - b)[Math.floor(0.9 * full.length)],
+      ),
       startup_ms: round(startup.median),
       scene_play_fps: round(scene.fps),
       scene_play: {
@@ -195,7 +224,7 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
       startup_phases_ms: startup.phases,
       browser: {
-        runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
+        runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays; _full: wind (1.5, 0, 0.5) m/s and gusts σ (0.8, 0.3) m/s typed in the panel on top of the leaf's added mass and rotational lift), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
         chromium: await browser.version(),
         flags: CHROMIUM_FLAGS.join(' '),
         viewport: '1280x720',
