@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/angles.h"
+
 namespace hedgehog {
 
 namespace {
@@ -153,9 +155,8 @@ void FieldTable::fill_cell(int i0, int j0) {
 
 void FieldTable::eval(const Vec3& d, double out[6]) {
   const double x = d[0], y = d[1], z = d[2];
-  const double theta = std::atan2(std::sqrt(x * x + y * y), z);
-  double phi = std::atan2(y, x);
-  if (phi < 0) phi += 2 * kPi;
+  const double theta = polar_angle(std::sqrt(x * x + y * y), z);
+  const double phi = azimuth(y, x);
   const double u = theta * inv_step_, v = phi * inv_step_;
   const int i0 = std::min(int(u), rows_ - 1), j0 = std::min(int(v), columns_ - 1);
   if (!cell_ready_[std::size_t(i0) * columns_ + j0]) fill_cell(i0, j0);
@@ -163,13 +164,15 @@ void FieldTable::eval(const Vec3& d, double out[6]) {
   double wt[kStencil], wp[kStencil];
   cubic_weights(u - i0, wt);
   cubic_weights(v - j0, wp);
+  // One pass over the 16 nodes with the product weights, row by row (four weights and the
+  // six sums live at a time).
   double f[6] = {0, 0, 0, 0, 0, 0};
   for (int a = 0; a < kStencil; ++a) {
     const double* node = table_[i0 + a].nodes.data() + 6 * j0;
-    double g[6] = {0, 0, 0, 0, 0, 0};
-    for (int b = 0; b < kStencil; ++b, node += 6)
-      for (int c = 0; c < 6; ++c) g[c] += wp[b] * node[c];
-    for (int c = 0; c < 6; ++c) f[c] += wt[a] * g[c];
+    const double w0 = wt[a] * wp[0], w1 = wt[a] * wp[1], w2 = wt[a] * wp[2],
+                 w3 = wt[a] * wp[3];
+    for (int c = 0; c < 6; ++c)
+      f[c] += w0 * node[c] + w1 * node[6 + c] + w2 * node[12 + c] + w3 * node[18 + c];
   }
   for (int c = 0; c < 6; ++c) out[c] = f[c];
 }
