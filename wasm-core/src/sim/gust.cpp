@@ -10,6 +10,15 @@ namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kStillWind = 1e-9;  // m/s: below it the gusts do not travel
 constexpr double kMaxFineAngle = 0.25;  // rad: omega_j |tau - tau_k| on the grid (gust.h)
+
+// sum_{n=0..13} c_n x^n by Estrin's scheme, given x^2, x^4, x^8.
+inline double estrin(const double* c, double x, double x2, double x4, double x8) {
+  const double p0 = c[0] + c[1] * x, p1 = c[2] + c[3] * x, p2 = c[4] + c[5] * x,
+               p3 = c[6] + c[7] * x, p4 = c[8] + c[9] * x, p5 = c[10] + c[11] * x,
+               p6 = c[12] + c[13] * x;
+  const double q0 = p0 + p1 * x2, q1 = p2 + p3 * x2, q2 = p4 + p5 * x2;
+  return (q0 + q1 * x4) + (q2 + p6 * x4) * x8;
+}
 }  // namespace
 
 std::uint64_t SplitMix64::next_bits() {
@@ -76,6 +85,10 @@ const GustField::GridPoint& GustField::grid_point(long long k) const {
       for (int j = 0; j < kPartials; ++j) sum += taylor_[n][j] * phase[j];
       p.b[a][n] = sign * sum;
     }
+  for (int a = 0; a < 3; ++a) {
+    for (int n = 0; n < kOrder; ++n) p.d[a][n] = (n + 1) * p.b[a][n + 1] * inv_grid_;
+    p.d[a][kOrder] = 0;
+  }
   p.k = k;
   p.ready = true;
   return p;
@@ -90,16 +103,13 @@ WindSample GustField::at(double t, const Vec3& x, const Vec3& v) const {
   const double index = std::floor(tau * inv_grid_ + 0.5);
   const double fine = tau * inv_grid_ - index;  // x of gust.h, |x| <= 1/2
   const GridPoint& point = grid_point((long long)index);
+  static_assert(kOrder == 13, "estrin() sums kOrder + 1 = 14 coefficients");
+  const double x2 = fine * fine, x4 = x2 * x2, x8 = x4 * x4;
   for (int a = 0; a < 3; ++a) {
-    // Horner for the polynomial and its derivative in x together.
-    const double* b = point.b[a];
-    double g = b[kOrder], dg = 0;
-    for (int n = kOrder - 1; n >= 0; --n) {
-      dg = dg * fine + g;
-      g = g * fine + b[n];
-    }
+    const double g = estrin(point.b[a], fine, x2, x4, x8);
+    const double dg = estrin(point.d[a], fine, x2, x4, x8);
     out.wind[a] += sigma_[a] * g;
-    out.rate[a] = sigma_[a] * (dg * inv_grid_) * dtau;
+    out.rate[a] = sigma_[a] * dg * dtau;
   }
   return out;
 }

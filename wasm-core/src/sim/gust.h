@@ -21,12 +21,15 @@
 // point) and the per-axis constants P_a,j = alpha_j cos phi_a,j, Q_a,j = alpha_j sin phi_a,j:
 //   alpha_j cos(omega_j tau_k + phi_a,j) = c_j P_a,j - s_j Q_a,j,
 //   alpha_j sin(omega_j tau_k + phi_a,j) = s_j P_a,j + c_j Q_a,j.
-// The derivative is the polynomial's: g_a'(tau) = (1 / D) sum_n n b_a,n x^(n-1), both by one
-// Horner pass. Since omega_j D |x| <= 1/4 the remainders are below
-// sum_j alpha_j 4^-(kOrder+1) / (kOrder+1)! ~ 1e-20 (value) and omega_max times 4^-kOrder /
-// kOrder! ~ 1e-18 omega_max (rate), and the rounding is that of the direct sum (its terms are
-// bounded by sum_j alpha_j e^(1/4)): the same values to rounding as 16 calls of std::cos
-// and std::sin per evaluation, for 2 (kOrder + 1) multiply-adds per axis.
+// The derivative is the polynomial's: g_a'(tau) = (1 / D) sum_n n b_a,n x^(n-1), with the
+// coefficients d_a,n = (n + 1) b_a,n+1 / D kept beside the b_a,n. Both polynomials are
+// evaluated by Estrin's scheme (pairs c_2i + c_2i+1 x, then pairs of pairs with x^2, x^4,
+// x^8: four dependent steps instead of kOrder, and all six polynomials of a sample at once).
+// Since omega_j D |x| <= 1/4 the remainders are below sum_j alpha_j 4^-(kOrder+1) /
+// (kOrder+1)! ~ 2e-19 (value) and omega_max sum_j alpha_j 4^-kOrder / kOrder! ~ 1e-17
+// omega_max (rate), and the rounding is that of the direct sum (|x| <= 1/2 and the terms are
+// bounded by sum_j alpha_j e^(1/4)): the same values to rounding as 16 calls of std::cos and
+// std::sin per evaluation, for 2 (kOrder + 1) multiply-adds per axis.
 #pragma once
 
 #include <cstdint>
@@ -81,14 +84,15 @@ class GustField {
   double amplitude_[kPartials] = {};  // alpha_j
   double p_[3][kPartials] = {}, q_[3][kPartials] = {};  // alpha_j cos phi, alpha_j sin phi
   double grid_ = 1, inv_grid_ = 1;  // D and 1 / D, s
-  static constexpr int kOrder = 14;  // degree of the Taylor polynomials in x
+  static constexpr int kOrder = 13;  // degree of the Taylor polynomials in x
   double taylor_[kOrder + 1][kPartials] = {};  // (omega_j D)^n / n!
 
   // The Taylor coefficients b_a,n of the three axes at one grid point k.
   struct GridPoint {
     long long k = -1;
     bool ready = false;
-    double b[3][kOrder + 1];
+    double b[3][kOrder + 1];  // g_a's Taylor coefficients in x
+    double d[3][kOrder + 1];  // the derivative in tau: (n + 1) b_a,n+1 / D, and 0
   };
   static constexpr int kCached = 4;  // grid points kept, direct-mapped by k mod kCached
   mutable GridPoint cache_[kCached];
