@@ -34,11 +34,11 @@ inline double atan_ratio(double a, double b) {
                 int(a > kSplit[3] * b);
   const double c = kTan[k];
   const double r = (a - c * b) / (b + c * a);
-  const double z = r * r;
-  const double p =
-      -1.0 / 3 +
-      z * (1.0 / 5 + z * (-1.0 / 7 + z * (1.0 / 9 + z * (-1.0 / 11 + z * (1.0 / 13)))));
-  return kAngle[k] + (r + r * (z * p));
+  // The series' tail in z = r^2 by Estrin's scheme (a short chain of dependent steps).
+  const double z = r * r, z2 = z * z, z4 = z2 * z2;
+  const double p = (-1.0 / 3 + z * (1.0 / 5)) + z2 * (-1.0 / 7 + z * (1.0 / 9)) +
+                   z4 * (-1.0 / 11 + z * (1.0 / 13));
+  return kAngle[k] + (r + (r * z) * p);
 }
 
 // atan2(y, x) folded to |y|, |x|: the angle in [0, pi] of (x, |y|); 0 where x = y = 0.

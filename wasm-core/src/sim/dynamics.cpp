@@ -6,7 +6,8 @@ namespace hedgehog {
 State state_rate(const BodyParams& body, double t, const State& y, CoefficientFields& fields,
                  Loads* loads) {
   const Mat3 r = rotation_matrix(y.q);
-  const Loads l = aerodynamic_loads(body, t, y, r, fields);
+  // The world-frame force only where it is used: without added mass, or for the frame.
+  const Loads l = aerodynamic_loads(body, t, y, r, fields, !body.kirchhoff || loads);
   State dy;
   dy.x = y.v;
   dy.q = quat_rate(y.q, y.w);
@@ -18,8 +19,7 @@ State state_rate(const BodyParams& body, double t, const State& y, CoefficientFi
     const Vec3 vb = -l.air_body;  // V
     const Vec3 av = a * vb;
     const Vec3 rhs = r.transpose() * (body.mass * body.gravity) + l.force_body +
-                     a * (r.transpose() * l.wind_rate) + a * y.w.cross(vb) -
-                     y.w.cross(av);
+                     a * (r.transpose() * l.wind_rate + y.w.cross(vb)) - y.w.cross(av);
     dy.v = r * (body.moving_mass_inv * rhs);
     torque -= vb.cross(av);  // Munk's moment
   }

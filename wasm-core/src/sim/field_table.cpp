@@ -164,16 +164,21 @@ void FieldTable::eval(const Vec3& d, double out[6]) {
   double wt[kStencil], wp[kStencil];
   cubic_weights(u - i0, wt);
   cubic_weights(v - j0, wp);
-  // One pass over the 16 nodes with the product weights, row by row (four weights and the
-  // six sums live at a time).
-  double f[6] = {0, 0, 0, 0, 0, 0};
-  for (int a = 0; a < kStencil; ++a) {
-    const double* node = table_[i0 + a].nodes.data() + 6 * j0;
-    const double w0 = wt[a] * wp[0], w1 = wt[a] * wp[1], w2 = wt[a] * wp[2],
-                 w3 = wt[a] * wp[3];
-    for (int c = 0; c < 6; ++c)
-      f[c] += w0 * node[c] + w1 * node[6 + c] + w2 * node[12 + c] + w3 * node[18 + c];
-  }
+  // One pass over the 16 nodes with the product weights, each component summed as a tree
+  // (rows of four, then the four rows) so that few additions wait on one another.
+  const double* n0 = table_[i0].nodes.data() + 6 * j0;
+  const double* n1 = table_[i0 + 1].nodes.data() + 6 * j0;
+  const double* n2 = table_[i0 + 2].nodes.data() + 6 * j0;
+  const double* n3 = table_[i0 + 3].nodes.data() + 6 * j0;
+  double w[kStencil][kStencil];
+  for (int a = 0; a < kStencil; ++a)
+    for (int b = 0; b < kStencil; ++b) w[a][b] = wt[a] * wp[b];
+  const auto row = [](const double* n, const double* wa, int c) {
+    return (wa[0] * n[c] + wa[1] * n[6 + c]) + (wa[2] * n[12 + c] + wa[3] * n[18 + c]);
+  };
+  double f[6];
+  for (int c = 0; c < 6; ++c)
+    f[c] = (row(n0, w[0], c) + row(n1, w[1], c)) + (row(n2, w[2], c) + row(n3, w[3], c));
   for (int c = 0; c < 6; ++c) out[c] = f[c];
 }
 

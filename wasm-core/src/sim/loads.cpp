@@ -6,7 +6,7 @@
 namespace hedgehog {
 
 Loads aerodynamic_loads(const BodyParams& body, double t, const State& y, const Mat3& r,
-                        CoefficientFields& fields) {
+                        CoefficientFields& fields, bool world_force) {
   Loads out;
   Vec3 wind = body.wind;
   if (body.gust.gusty()) {
@@ -30,7 +30,7 @@ Loads aerodynamic_loads(const BodyParams& body, double t, const State& y, const 
   }
   if (!body.rotational_lift.isZero(0))  // f_R = 1/2 rho (c_R o omega) x V, V = -u_b
     out.force_body -= (0.5 * body.density) * body.rotational_lift.cwiseProduct(y.w).cross(ub);
-  out.force = r * out.force_body;
+  if (world_force) out.force = r * out.force_body;
   const double spin = y.w.norm();
   out.torque -= (0.5 * body.density * spin) * body.rotational_drag.cwiseProduct(y.w);
   return out;

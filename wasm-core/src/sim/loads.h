@@ -31,7 +31,8 @@ struct Loads {
 };
 
 // r = R(q) (passed in because the caller needs it too); t in s since the first frame.
+// world_force false leaves force at 0 (the added-mass equations use force_body only).
 Loads aerodynamic_loads(const BodyParams& body, double t, const State& y, const Mat3& r,
-                        CoefficientFields& fields);
+                        CoefficientFields& fields, bool world_force = true);
 
 }  // namespace hedgehog
