@@ -11,16 +11,14 @@ namespace hedgehog {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// The cubic Lagrange basis polynomials at t of the nodes at offsets -1, 0, 1, 2:
-// w_k(t) = prod_{m != k} (t - o_m) / (o_k - o_m).
-inline void cubic_weights(double t, double w[4]) {
-  const double a = t + 1, b = t, c = t - 1, d = t - 2;
-  w[0] = -(b * c * d) * (1.0 / 6);
-  w[1] = (a * c * d) * 0.5;
-  w[2] = -(a * b * d) * 0.5;
-  w[3] = (a * b * c) * (1.0 / 6);
-}
-static_assert(FieldTable::kStencil == 4, "cubic_weights is the stencil's interpolation");
+// The cubic Lagrange basis polynomials of the nodes at offsets -1, 0, 1, 2,
+// w_k(t) = prod_{m != k} (t - o_m) / (o_k - o_m), in powers of t:
+// w_k(t) = sum_p kLagrange[k][p] t^p.
+static_assert(FieldTable::kStencil == 4, "kLagrange is the stencil's interpolation");
+constexpr double kLagrange[4][4] = {{0, -1.0 / 3, 0.5, -1.0 / 6},
+                                    {1, -0.5, -1, 0.5},
+                                    {0, 1, 0.5, -0.5},
+                                    {0, -1.0 / 6, 0, 1.0 / 6}};
 }  // namespace
 
 int default_table_rows(int degree) {
@@ -44,7 +42,7 @@ FieldTable::FieldTable(int degree, const double* force, const double* torque, in
       trig_(column_trig(rows_, degree)),
       y_(sh_count(degree)),
       table_(rows_ + kStencil - 1),
-      cell_ready_(std::size_t(rows_) * columns_, 0) {}
+      cell_slot_(std::size_t(rows_) * columns_, 0) {}
 
 std::shared_ptr<const FieldTable::ColumnTrig> FieldTable::column_trig(int rows, int degree) {
   // The last grid's table is kept: every FieldTable of a run (and of a scene) has the same.
@@ -140,7 +138,7 @@ void FieldTable::compute_pair(Row& r, int j) {
   nodes_computed_ += 2;
 }
 
-void FieldTable::fill_cell(int i0, int j0) {
+const double* FieldTable::fill_cell(int i0, int j0) {
   for (int a = 0; a < kStencil; ++a) {
     Row& r = row(i0 - kBelow + a);
     for (int b = 0; b < kStencil; ++b) {
@@ -150,7 +148,29 @@ void FieldTable::fill_cell(int i0, int j0) {
       if (!r.pair_ready[j]) compute_pair(r, j);
     }
   }
-  cell_ready_[std::size_t(i0) * columns_ + j0] = 1;
+  // The interpolant's coefficients: first in s for each stencil row, then in t.
+  double m[kStencil][kStencil][6];  // m[a][q] = sum_b L_bq N_ab
+  for (int a = 0; a < kStencil; ++a) {
+    const double* n = table_[i0 + a].nodes.data() + 6 * j0;
+    for (int q = 0; q < kStencil; ++q)
+      for (int c = 0; c < 6; ++c) {
+        double sum = 0;
+        for (int b = 0; b < kStencil; ++b) sum += kLagrange[b][q] * n[6 * b + c];
+        m[a][q][c] = sum;
+      }
+  }
+  const std::size_t at = cells_.size();
+  cells_.resize(at + kCellValues);
+  double* out = cells_.data() + at;  // C_pq at out[6 (4 p + q) + c]
+  for (int p = 0; p < kStencil; ++p)
+    for (int q = 0; q < kStencil; ++q)
+      for (int c = 0; c < 6; ++c) {
+        double sum = 0;
+        for (int a = 0; a < kStencil; ++a) sum += kLagrange[a][p] * m[a][q][c];
+        out[6 * (kStencil * p + q) + c] = sum;
+      }
+  cell_slot_[std::size_t(i0) * columns_ + j0] = std::int32_t(at / kCellValues) + 1;
+  return out;
 }
 
 void FieldTable::eval(const Vec3& d, double out[6]) {
@@ -159,27 +179,18 @@ void FieldTable::eval(const Vec3& d, double out[6]) {
   const double phi = azimuth(y, x);
   const double u = theta * inv_step_, v = phi * inv_step_;
   const int i0 = std::min(int(u), rows_ - 1), j0 = std::min(int(v), columns_ - 1);
-  if (!cell_ready_[std::size_t(i0) * columns_ + j0]) fill_cell(i0, j0);
-
-  double wt[kStencil], wp[kStencil];
-  cubic_weights(u - i0, wt);
-  cubic_weights(v - j0, wp);
-  // One pass over the 16 nodes with the product weights, each component summed as a tree
-  // (rows of four, then the four rows) so that few additions wait on one another.
-  const double* n0 = table_[i0].nodes.data() + 6 * j0;
-  const double* n1 = table_[i0 + 1].nodes.data() + 6 * j0;
-  const double* n2 = table_[i0 + 2].nodes.data() + 6 * j0;
-  const double* n3 = table_[i0 + 3].nodes.data() + 6 * j0;
-  double w[kStencil][kStencil];
-  for (int a = 0; a < kStencil; ++a)
-    for (int b = 0; b < kStencil; ++b) w[a][b] = wt[a] * wp[b];
-  const auto row = [](const double* n, const double* wa, int c) {
-    return (wa[0] * n[c] + wa[1] * n[6 + c]) + (wa[2] * n[12 + c] + wa[3] * n[18 + c]);
-  };
-  double f[6];
-  for (int c = 0; c < 6; ++c)
-    f[c] = (row(n0, w[0], c) + row(n1, w[1], c)) + (row(n2, w[2], c) + row(n3, w[3], c));
-  for (int c = 0; c < 6; ++c) out[c] = f[c];
+  const std::int32_t slot = cell_slot_[std::size_t(i0) * columns_ + j0];
+  const double* k = slot ? cells_.data() + std::size_t(slot - 1) * kCellValues : fill_cell(i0, j0);
+  const double t = u - i0, s = v - j0, t2 = t * t, s2 = s * s;
+  // Each cubic as (c0 + c1 x) + x^2 (c2 + c3 x): two dependent steps.
+  for (int c = 0; c < 6; ++c, ++k) {
+    double g[kStencil];
+    for (int p = 0; p < kStencil; ++p) {
+      const double* r = k + 24 * p;
+      g[p] = (r[0] + r[6] * s) + s2 * (r[12] + r[18] * s);
+    }
+    out[c] = (g[0] + g[1] * t) + t2 * (g[2] + g[3] * t);
+  }
 }
 
 }  // namespace hedgehog

@@ -23,8 +23,11 @@
 // Interpolation: for the query's (theta, phi) = ((i0 + t) h, (j0 + s) h), the 4 x 4 nodes
 // i0 - 1 ... i0 + 2, j0 - 1 ... j0 + 2 are weighted by the cubic Lagrange polynomials of
 // those offsets at t and at s. A cell's 16 nodes (and their pairs) are computed when a query
-// first falls in it. The error is of order (l h)^4 for a harmonic of degree l; see
-// default_table_rows.
+// first falls in it, and with them the interpolant in powers of t and s,
+//   f(t, s) = sum_{p,q = 0..3} C_pq t^p s^q,  C_pq = sum_{a,b} L_ap L_bq N_ab,
+// (L_kp the coefficient of t^p in the k-th Lagrange polynomial, N_ab the nodes), so that a
+// query is 24 cubics in s and six in t (90 multiply-adds, no weights). The error is of order
+// (l h)^4 for a harmonic of degree l; see default_table_rows.
 #pragma once
 
 #include <cstdint>
@@ -65,7 +68,7 @@ class FieldTable : public CoefficientFields {
   static std::shared_ptr<const ColumnTrig> column_trig(int rows, int degree);
 
   Row& row(int i);  // i in [-kBelow, rows + kStencil/2), the row at theta = i h
-  void fill_cell(int i0, int j0);
+  const double* fill_cell(int i0, int j0);  // the cell's block
   void compute_pair(Row& r, int j);  // j in [0, rows): the nodes at phi_j and phi_j + pi
   void store_node(Row& r, int j, const double f[6]);  // j in [0, columns), and its copies
 
@@ -76,7 +79,11 @@ class FieldTable : public CoefficientFields {
   std::shared_ptr<const ColumnTrig> trig_;
   std::vector<double> y_;
   std::vector<Row> table_;      // index i + kBelow
-  std::vector<std::uint8_t> cell_ready_;  // rows x columns: the cell's stencil is computed
+  // rows x columns: 1 + the cell's block in cells_, or 0 before its stencil is computed.
+  std::vector<std::int32_t> cell_slot_;
+  // Per computed cell, kCellValues: its interpolant in powers of t and s (below).
+  std::vector<double> cells_;
+  static constexpr int kCellValues = kStencil * kStencil * 6;
   long nodes_computed_ = 0;
 };
 
