@@ -65,12 +65,14 @@ export function transportBar(
     playback.seek(Number(scrub.value));
   });
   speed.addEventListener('change', () => (playback.speed = Number(speed.value)));
-  playback.onChange(() => {
+  const show = () => {
     play.textContent = playback.playing ? '❚❚' : '▶';
     scrub.max = String(playback.length);
     if (document.activeElement !== scrub) scrub.value = String(playback.time);
     time.textContent = `${playback.time.toFixed(2)} / ${playback.length.toFixed(2)} s`;
-  });
+  };
+  playback.onChange(show);
+  show(); // drawn before anything plays (a scene not yet simulated)
 }
 
 /** The preview's transport bar: the fall's, with the camera-follow and ghost toggles. */
