@@ -136,21 +136,32 @@ export function encodeLink(design: Design, options: EncodeOptions = {}): string 
   if (byPreset) payload.originPreset = { name: preset.name, fingerprint: preset.fingerprint };
   if (cursor !== design.history.length) payload.cursor = cursor;
   checkStrings(payload, 'link', 0);
+  return packLink(payload);
+}
+
+/**
+ * The container of every link, a design's or a scene's (scene-link.ts): `h1.` and the
+ * base64url of the deflate-raw of the payload's JSON.
+ */
+export function packLink(payload: unknown): string {
   const bytes = deflateSync(new TextEncoder().encode(JSON.stringify(payload)), { level: 9 });
   return LINK_PREFIX + toBase64Url(bytes);
 }
 
-/** `base` (a page URL, its fragment replaced) with the link in its fragment: `…#d=h1.…`. */
-export function linkUrl(base: string, link: string): string {
+/**
+ * `base` (a page URL, its fragment replaced) with the link in its fragment: `…#d=h1.…`
+ * (`#s=…` for a scene link's key).
+ */
+export function linkUrl(base: string, link: string, key = FRAGMENT_KEY): string {
   const hash = base.indexOf('#');
-  return `${hash < 0 ? base : base.slice(0, hash)}#${FRAGMENT_KEY}=${link}`;
+  return `${hash < 0 ? base : base.slice(0, hash)}#${key}=${link}`;
 }
 
 /** The link in a URL fragment (`#d=h1.…`, other `&`-separated keys ignored), or null. */
-export function linkFromFragment(fragment: string): string | null {
+export function linkFromFragment(fragment: string, key = FRAGMENT_KEY): string | null {
   const text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
   for (const part of text.split('&')) {
-    if (part.startsWith(`${FRAGMENT_KEY}=`)) return part.slice(FRAGMENT_KEY.length + 1);
+    if (part.startsWith(`${key}=`)) return part.slice(key.length + 1);
   }
   return null;
 }
@@ -172,6 +183,19 @@ export function decodeLink(input: unknown): LinkResult {
 }
 
 function decodeOrThrow(input: unknown): LinkContent {
+  const payload = unpackLink(input, FRAGMENT_KEY, 'design');
+  checkStrings(payload, 'link', 0);
+  return readPayload(payload);
+}
+
+/**
+ * The JSON payload of a link (packLink's container), from untrusted text: the link text
+ * (`h1.…`), `KEY=h1.…`, a fragment (`#KEY=h1.…`) or a whole URL, `key` the fragment key of
+ * the link's kind (`what`: "design", "scene"). Throws InputError: not text, too long, no
+ * such fragment, another version or prefix, corrupt or cut-short data, beyond
+ * MAX_PAYLOAD_BYTES unpacked, not UTF-8, not JSON.
+ */
+export function unpackLink(input: unknown, key: string, what: string): unknown {
   if (typeof input !== 'string') throw new InputError('expected the text of a link');
   if (input.length > MAX_LINK_LENGTH) {
     throw new InputError(`it is too long (${input.length} characters, at most ${MAX_LINK_LENGTH})`);
@@ -179,33 +203,31 @@ function decodeOrThrow(input: unknown): LinkContent {
   let text = input.trim();
   const hash = text.indexOf('#');
   if (hash >= 0) {
-    const fromFragment = linkFromFragment(text.slice(hash));
-    if (fromFragment === null) throw new InputError('the URL holds no design (#d=…)');
+    const fromFragment = linkFromFragment(text.slice(hash), key);
+    if (fromFragment === null) throw new InputError(`the URL holds no ${what} (#${key}=…)`);
     text = fromFragment;
-  } else if (text.startsWith(`${FRAGMENT_KEY}=`)) {
-    text = text.slice(FRAGMENT_KEY.length + 1);
+  } else if (text.startsWith(`${key}=`)) {
+    text = text.slice(key.length + 1);
   }
   if (!text.startsWith(LINK_PREFIX)) {
     const version = /^h(\d{1,6})\./.exec(text);
     if (version) {
       throw new InputError(
-        `it is of link version ${version[1]}, and this Hedgehog reads version 1 only`,
+        `it is not a Hedgehog ${what} link of version 1 (it is of link version ${version[1]}, ` +
+          'and this Hedgehog reads version 1 only)',
       );
     }
-    throw new InputError('it is not a Hedgehog design link (it should start with "h1.")');
+    throw new InputError(`it is not a Hedgehog ${what} link (it should start with "h1.")`);
   }
   const bytes = fromBase64Url(text.slice(LINK_PREFIX.length));
   if (bytes === null || bytes.length === 0) {
     throw new InputError('it is corrupt (not base64url text; was it cut or changed?)');
   }
-  const json = utf8(inflateBounded(bytes));
-  const payload = parseJsonText(json, 'the link');
-  checkStrings(payload, 'link', 0);
-  return readPayload(payload);
+  return parseJsonText(utf8(inflateBounded(bytes)), 'the link');
 }
 
 /** Inflates deflate-raw bytes, giving up as soon as the output would pass MAX_PAYLOAD_BYTES. */
-export function inflateBounded(bytes: Uint8Array): Uint8Array {
+function inflateBounded(bytes: Uint8Array): Uint8Array {
   const chunks: Uint8Array[] = [];
   let total = 0;
   let ended = false;

@@ -4,15 +4,12 @@
 // their coefficients. Untrusted text in: never throws (a message instead), sizes bounded, the
 // settings checked as the scene reader checks them (key paths), each design link decoded by
 // decodeLink when the designs are restored (in a worker, which replays their histories).
-import { deflateSync } from 'fflate';
 import { InputError } from '../design/errors.js';
-import { parseJsonText } from '../design/json-text.js';
 import { isJsonObject } from '../design/readers.js';
 import type { SceneFile } from '../scene/scene-document.js';
 import { parseScene } from '../scene/validate.js';
-import { fromBase64Url, toBase64Url } from './base64url.js';
 import type { PresetOrigin } from './link.js';
-import { encodeLink, inflateBounded, LINK_PREFIX, MAX_LINK_LENGTH } from './link.js';
+import { encodeLink, linkFromFragment, linkUrl, packLink, unpackLink } from './link.js';
 
 /** The URL fragment key: `#s=h1.…`. */
 export const SCENE_FRAGMENT_KEY = 's';
@@ -44,23 +41,17 @@ export function encodeSceneLink(
       ...(d.material ? { material: d.material } : {}),
     })),
   };
-  const bytes = deflateSync(new TextEncoder().encode(JSON.stringify(payload)), { level: 9 });
-  return LINK_PREFIX + toBase64Url(bytes);
+  return packLink(payload);
 }
 
 /** `base` with the scene link in its fragment: `…#s=h1.…`. */
 export function sceneLinkUrl(base: string, link: string): string {
-  const hash = base.indexOf('#');
-  return `${hash < 0 ? base : base.slice(0, hash)}#${SCENE_FRAGMENT_KEY}=${link}`;
+  return linkUrl(base, link, SCENE_FRAGMENT_KEY);
 }
 
 /** The scene link in a URL fragment (`#s=h1.…`), or null. */
 export function sceneLinkFromFragment(fragment: string): string | null {
-  const text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
-  for (const part of text.split('&')) {
-    if (part.startsWith(`${SCENE_FRAGMENT_KEY}=`)) return part.slice(SCENE_FRAGMENT_KEY.length + 1);
-  }
-  return null;
+  return linkFromFragment(fragment, SCENE_FRAGMENT_KEY);
 }
 
 /** What a scene link holds, or why it cannot be opened. */
@@ -74,30 +65,7 @@ export function decodeSceneLink(input: unknown): SceneLinkResult {
 }
 
 function decodeOrThrow(input: unknown): SceneLinkContent {
-  if (typeof input !== 'string') throw new InputError('expected the text of a link');
-  if (input.length > MAX_LINK_LENGTH) throw new InputError('it is too long');
-  let text = input.trim();
-  const hash = text.indexOf('#');
-  if (hash >= 0) {
-    const inner = sceneLinkFromFragment(text.slice(hash));
-    if (inner === null) throw new InputError('the URL holds no scene (#s=…)');
-    text = inner;
-  }
-  if (!text.startsWith(LINK_PREFIX)) {
-    throw new InputError('it is not a Hedgehog scene link (it should start with "h1.")');
-  }
-  const bytes = fromBase64Url(text.slice(LINK_PREFIX.length));
-  if (bytes === null || bytes.length === 0) {
-    throw new InputError('it is corrupt (not base64url text; was it cut or changed?)');
-  }
-  let json: string;
-  try {
-    json = new TextDecoder('utf-8', { fatal: true }).decode(inflateBounded(bytes));
-  } catch (error) {
-    if (error instanceof InputError) throw error;
-    throw new InputError('it is corrupt (not UTF-8 text)');
-  }
-  const payload = parseJsonText(json, 'the link');
+  const payload = unpackLink(input, SCENE_FRAGMENT_KEY, 'scene');
   if (!isJsonObject(payload) || !isJsonObject(payload.scene) || !Array.isArray(payload.designs)) {
     throw new InputError('it holds no scene');
   }
