@@ -28,6 +28,7 @@ import type {
 import { groundPoint, SteerMarks } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
 import { download } from '../ui/download.js';
+import { element } from '../ui/mesh-import-dialog.js';
 
 export const ENSEMBLE_COUNT = 32;
 /** ms after the last change before the worlds are worked out again. */
@@ -47,17 +48,6 @@ const SPREAD_SLIDERS = [
 ] as const;
 
 type SpreadKey = (typeof SPREAD_SLIDERS)[number]['key'];
-
-function element<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> & { dataset?: Record<string, string> } = {},
-): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  const { dataset, ...rest } = props;
-  Object.assign(e, rest);
-  if (dataset) Object.assign(e.dataset, dataset);
-  return e;
-}
 
 export class Explore {
   readonly overlay: VariationsOverlay;
@@ -157,8 +147,13 @@ export class Explore {
     cancel.hidden = true;
     const fileInput = element('input', { type: 'file', accept: '.csv,text/csv' });
     fileInput.hidden = true;
-    const at = element('label', { className: 'explore-time', title: landTime.title });
-    at.append('at', landTime, 's');
+    const at = element(
+      'label',
+      { className: 'explore-time', title: landTime.title },
+      'at',
+      landTime,
+      's',
+    );
     bar.append(variations, land, at, follow, draw, status, progress, cancel, fileInput);
 
     const controls = element('div', { className: 'explore-variations', id: 'variations-controls' });
@@ -170,17 +165,23 @@ export class Explore {
         max: String(s.max),
         step: String(s.step),
         value: String(s.value),
-        dataset: { spread: s.key },
       });
+      input.dataset.spread = s.key;
       const out = element('output', { textContent: `±${s.value} ${s.unit}` });
       input.addEventListener('input', () => {
         this.spread[s.key] = Number(input.value);
         out.textContent = `±${input.value} ${s.unit}`;
         this.scheduleEnsemble();
       });
-      const label = element('label', { title: `Spread of the starts' ${s.label.toLowerCase()}` });
-      label.append(s.label, input, out);
-      controls.append(label);
+      controls.append(
+        element(
+          'label',
+          { title: `Spread of the starts' ${s.label.toLowerCase()}` },
+          s.label,
+          input,
+          out,
+        ),
+      );
     }
     const seed = element('input', {
       type: 'number',
@@ -205,12 +206,13 @@ export class Explore {
       this.spread.gusts = gusts.checked;
       this.scheduleEnsemble();
     });
-    const seedLabel = element('label', { title: seed.title });
-    seedLabel.append('Seed', seed);
-    const gustLabel = element('label', {
-      title: 'Each variation also gets its own gust seed (only where the design has gusts)',
-    });
-    gustLabel.append(gusts, 'gust seed');
+    const seedLabel = element('label', { title: seed.title }, 'Seed', seed);
+    const gustLabel = element(
+      'label',
+      { title: 'Each variation also gets its own gust seed (only where the design has gusts)' },
+      gusts,
+      'gust seed',
+    );
     const readout = element('span', { className: 'explore-readout', id: 'variations-readout' });
     controls.append(seedLabel, gustLabel, readout);
 

@@ -8,7 +8,8 @@ import {
 } from '../engine/mesh-import.js';
 import type { MeshSummary } from '../worker/protocol.js';
 
-function element<K extends keyof HTMLElementTagNameMap>(
+/** An element with its properties set and its children appended (explore.ts uses it too). */
+export function element<K extends keyof HTMLElementTagNameMap>(
   tag: K,
   props: Partial<HTMLElementTagNameMap[K]> = {},
   ...children: (Node | string)[]
