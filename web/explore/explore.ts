@@ -29,6 +29,7 @@ import { groundPoint, SteerMarks } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
 import { download } from '../ui/download.js';
 import { element } from '../ui/mesh-import-dialog.js';
+import { button, fileInput as makeFileInput } from '../ui/share-actions.js';
 
 export const ENSEMBLE_COUNT = 32;
 /** ms after the last change before the worlds are worked out again. */
@@ -127,11 +128,12 @@ export class Explore {
       placeholder: 'any',
       title: 'Optional: the time after release at which it should land (s, within 0.1 s)',
     });
-    const follow = element('button', {
-      id: 'follow-path',
-      textContent: 'Follow path…',
-      title: 'A target path as CSV (t,px,py,pz[,qx,qy,qz,qw]); or drop the file on the preview',
-    });
+    const follow = button(
+      'follow-path',
+      'Follow path…',
+      'A target path as CSV (t,px,py,pz[,qx,qy,qz,qw]); or drop the file on the preview',
+      () => fileInput.click(),
+    );
     const draw = element('button', {
       id: 'draw-path',
       className: 'toggle',
@@ -145,8 +147,9 @@ export class Explore {
     progress.hidden = true;
     const cancel = element('button', { id: 'explore-cancel', textContent: 'Cancel' });
     cancel.hidden = true;
-    const fileInput = element('input', { type: 'file', accept: '.csv,text/csv' });
-    fileInput.hidden = true;
+    const fileInput = makeFileInput('follow-path-input', '.csv,text/csv', ([file]) => {
+      void this.followFile(file);
+    });
     const at = element(
       'label',
       { className: 'explore-time', title: landTime.title },
@@ -234,13 +237,7 @@ export class Explore {
 
     variations.addEventListener('click', () => this.setVariations(!this.overlay.visible));
     land.addEventListener('click', () => this.armLand(!this.landArmed));
-    follow.addEventListener('click', () => fileInput.click());
     draw.addEventListener('click', () => this.armDraw(!this.drawArmed));
-    fileInput.addEventListener('change', () => {
-      const file = fileInput.files?.[0];
-      fileInput.value = '';
-      if (file) void this.followFile(file);
-    });
     cancel.addEventListener('click', () => this.cancel());
     this.installPointer();
     this.installDrop();
@@ -727,26 +724,19 @@ export class Explore {
     });
   }
 
-  /** "Follow path…" in the File menu (share-actions.ts builds the menu). */
+  /** "Follow path…" in the File menu (share-actions.ts builds the menu, before this). */
   private addFileMenuItem(): void {
-    const add = () => {
-      const items = document.querySelector('#file-menu .file-menu-items');
-      if (!items) return false;
-      const button = element('button', {
-        id: 'follow-path-menu',
-        textContent: 'Follow path…',
-        title: this.ui.fileInput.title || 'Fit the design to follow a target path (CSV)',
-      });
-      button.addEventListener('click', () => {
-        (document.getElementById('file-menu') as HTMLDetailsElement | null)?.removeAttribute(
-          'open',
-        );
+    const menu = document.getElementById('file-menu') as HTMLDetailsElement | null;
+    const item = button(
+      'follow-path-menu',
+      'Follow path…',
+      'Fit the design to follow a target path (CSV)',
+      () => {
+        menu?.removeAttribute('open');
         this.ui.fileInput.click();
-      });
-      items.append(button);
-      return true;
-    };
-    if (!add()) queueMicrotask(() => void add());
+      },
+    );
+    menu?.querySelector('.file-menu-items')?.append(item);
   }
 }
 
