@@ -27,7 +27,6 @@ import type {
 } from './solve-protocol.js';
 import { groundPoint, SteerMarks } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
-import { download } from '../ui/download.js';
 import { element } from '../ui/mesh-import-dialog.js';
 import { button, fileInput as makeFileInput } from '../ui/share-actions.js';
 
@@ -221,7 +220,7 @@ export class Explore {
 
     const playback = panel.querySelector('.stats-readout') ?? panel.querySelector('#playback');
     (playback ?? view.container).after(bar, controls);
-    this.plots = new PlotsPanel(panel, download);
+    this.plots = new PlotsPanel(panel);
     this.ui = {
       variations,
       controls,

@@ -6,6 +6,8 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { PackedTrajectory } from '../design/view-model.js';
+import { download } from '../ui/download.js';
+import { button } from '../ui/share-actions.js';
 import { bandOf, QUANTITIES, seriesOf } from './plot-series.js';
 import type { Band, QuantityKey, Series } from './plot-series.js';
 import type { EnsembleAnswer } from './solve-protocol.js';
@@ -36,10 +38,7 @@ export class PlotsPanel {
   private release: readonly number[] = [0, 0, 0];
   private rebuildPending = false;
 
-  constructor(
-    parent: HTMLElement,
-    private readonly download: (name: string, blob: Blob) => void,
-  ) {
+  constructor(parent: HTMLElement) {
     this.element = document.createElement('details');
     this.element.className = 'explore-plots';
     this.element.id = 'explore-plots';
@@ -47,21 +46,14 @@ export class PlotsPanel {
     const summary = document.createElement('summary');
     summary.textContent = 'Plots';
     summary.title = 'The fall against time (the band: 10–90% of the variations)';
-    const png = document.createElement('button');
-    png.textContent = 'PNG';
-    png.title = 'Export the plots as a picture';
-    png.id = 'plots-png';
-    png.addEventListener('click', (e) => {
+    // In the summary: a click would open or close the panel as well.
+    const png = button('plots-png', 'PNG', 'Export the plots as a picture', (e) => {
       e.preventDefault();
       void this.exportPng();
     });
-    const csv = document.createElement('button');
-    csv.textContent = 'CSV';
-    csv.title = 'Export the plotted numbers (with the band)';
-    csv.id = 'plots-csv';
-    csv.addEventListener('click', (e) => {
+    const csv = button('plots-csv', 'CSV', 'Export the plotted numbers (with the band)', (e) => {
       e.preventDefault();
-      this.download('fall-plots.csv', new Blob([this.csv()], { type: 'text/csv' }));
+      download('fall-plots.csv', this.csv(), 'text/csv');
     });
     this.readout = document.createElement('span');
     this.readout.className = 'explore-plots-readout';
@@ -301,6 +293,6 @@ export class PlotsPanel {
       y += canvas.height + title;
     });
     const blob = await new Promise<Blob | null>((resolve) => out.toBlob(resolve, 'image/png'));
-    if (blob) this.download('fall-plots.png', blob);
+    if (blob) download('fall-plots.png', blob);
   }
 }

@@ -65,7 +65,7 @@ export function button(
   id: string,
   label: string,
   title: string,
-  run: () => void,
+  run: (event: MouseEvent) => void,
 ): HTMLButtonElement {
   const b = document.createElement('button');
   b.id = id;
