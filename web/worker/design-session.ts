@@ -16,7 +16,6 @@ import type {
   ParameterView,
   PreviewSnapshot,
   Snapshot,
-  SymmetryPlane,
 } from '../design/view-model.js';
 import { findSymmetryPlane } from '../engine/symmetry-plane.js';
 import type { OpenedDocument } from '../engine/design-document.js';
@@ -38,7 +37,6 @@ import type { LocalMesh, SolveInput } from './protocol.js';
 export class DesignSession {
   private document: DesignDocument | null = null;
   private revision = 0;
-  private readonly planes = new WeakMap<TriangleMesh, SymmetryPlane | null>();
 
   constructor(
     private readonly core: HedgehogCore,
@@ -208,12 +206,6 @@ export class DesignSession {
     return this.document;
   }
 
-  /** The mirror plane of a body mesh, searched once per mesh. */
-  private symmetryOf(mesh: TriangleMesh): SymmetryPlane | null {
-    if (!this.planes.has(mesh)) this.planes.set(mesh, findSymmetryPlane(mesh.vertices));
-    return this.planes.get(mesh) ?? null;
-  }
-
   /** Makes an opened document the session's, and the views' data of it. */
   private show(opened: OpenedDocument): Loaded {
     const { document, notes } = opened;
@@ -223,7 +215,8 @@ export class DesignSession {
       snapshot: this.snapshot(),
       directions: this.core.samples(document.samples),
       mesh: document.mesh ? bodyMeshOf(document.mesh) : null,
-      symmetry: document.mesh ? this.symmetryOf(document.mesh) : null,
+      // Searched once per body mesh: each opened document has its own.
+      symmetry: document.mesh ? findSymmetryPlane(document.mesh.vertices) : null,
       originScale: { force: largestArrow(origin.force), torque: largestArrow(origin.torque) },
     };
     if (notes.length) loaded.notes = notes;
