@@ -59,7 +59,7 @@ export class Explore {
   lastLand: (LandAnswer & { target: { x: number; z: number; time?: number } }) | null = null;
   lastFollow: FollowAnswer | null = null;
   /** The last drawn path handed to the follow solve (its rows), or null. */
-  lastSketch: { rows: PathRow[]; csv: string } | null = null;
+  lastSketch: PathRow[] | null = null;
   /** Worlds being worked out, and whether another round is wanted after them. */
   private ensembleJob: SolveJob<EnsembleAnswer> | null = null;
   private ensembleAgain = false;
@@ -279,13 +279,8 @@ export class Explore {
       return;
     }
     this.ensembleAgain = false;
-    let input: SolveInput;
-    try {
-      input = await this.app.client.call('solveInput', {});
-    } catch (error) {
-      this.app.messages.error(`Variations: ${describeError(error)}`);
-      return;
-    }
+    const input = await this.solveInput('Variations');
+    if (!input) return;
     const args: EnsembleArgs = {
       count: ENSEMBLE_COUNT,
       seed: this.spread.seed,
@@ -331,18 +326,11 @@ export class Explore {
       return false;
     }
     const entries = [{ op: 'params' as const, set: adoptionSet(ensemble.answer, i) }];
-    try {
-      const snapshot = await this.app.client.call('commitEntries', {
-        entries,
-        basis: ensemble.basis,
-      });
-      this.app.applyAnswer(Promise.resolve(snapshot));
+    const committed = await this.commit(entries, ensemble.basis, 'Could not adopt the variation: ');
+    if (committed) {
       this.app.messages.info(`Adopted variation ${i}'s start (undo gives the previous one back).`);
-      return true;
-    } catch (error) {
-      this.app.messages.error(`Could not adopt the variation: ${describeError(error)}`);
-      return false;
     }
+    return committed;
   }
 
   // ---- Land here --------------------------------------------------------------------------
@@ -551,7 +539,7 @@ export class Explore {
       this.app.messages.error(`${describeError(error)}. The design is unchanged.`);
       return null;
     }
-    this.lastSketch = { rows: sketch.rows, csv };
+    this.lastSketch = sketch.rows;
     this.armDraw(false);
     const answer = await this.followText(csv, 'drawn path');
     if (!answer) this.marks.setPath(null);
@@ -592,16 +580,18 @@ export class Explore {
     }
   }
 
+  /** Commits a solve's entries (one undo step) unless the design moved off `basis`. */
   private async commit(
     entries: SolveInput['design']['history'],
     basis: SolveInput['basis'],
+    failed = '',
   ): Promise<boolean> {
     try {
       const snapshot = await this.app.client.call('commitEntries', { entries, basis });
       this.app.applyAnswer(Promise.resolve(snapshot));
       return true;
     } catch (error) {
-      this.app.messages.error(describeError(error));
+      this.app.messages.error(`${failed}${describeError(error)}`);
       return false;
     }
   }
@@ -826,7 +816,7 @@ export function installExploreHook(explore: Explore): void {
     },
     drawArmed: () => explore.isDrawArmed,
     pathPoints: () => explore.marks.pathPoints,
-    lastSketch: () => explore.lastSketch?.rows ?? null,
+    lastSketch: () => explore.lastSketch,
     cameraPosition: () => {
       const p = explore.overlay.viewOf().camera.position;
       return [p.x, p.y, p.z];
