@@ -45,16 +45,11 @@ export const TERMS: Readonly<Record<TermName, Term>> = {
   },
 };
 
-/** The term of a key, if it belongs to one. */
-export function termOfKey(key: string): Term | undefined {
-  return Object.values(TERMS).find((t) => t.keys.includes(key));
-}
-
 /** One number list per key of a term (tensors row by row). */
 export type TermValues = number[][];
 
 /** A key's value flattened (a tensor's rows, a vector), or null where it is not numbers. */
-export function flatNumbers(value: unknown): number[] | null {
+function flatNumbers(value: unknown): number[] | null {
   const flat = Array.isArray(value) ? (value as unknown[]).flat() : [value];
   return flat.every((x) => typeof x === 'number') ? (flat as number[]) : null;
 }
