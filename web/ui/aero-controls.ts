@@ -25,6 +25,10 @@ function scaleNow(term: Term, view: ParameterView, ctx: PanelContext): number | 
   return termScale(current(term, view), ctx.estimates[term.name]);
 }
 
+/** The scale an off term comes back at (term-scales.ts restoreScale). */
+const restoredScale = (term: Term, view: ParameterView, ctx: PanelContext) =>
+  restoreScale(term, ctx.entries, ctx.cursor, ctx.estimates[term.name], current(term, view));
+
 const noEstimate = (term: Term, ctx: PanelContext) =>
   termScale(ctx.estimates[term.name], ctx.estimates[term.name]) === null;
 
@@ -43,16 +47,7 @@ function scaleField(term: Term, why: string): Field {
     format: scaleFormat,
     get: (view, ctx) => {
       const s = scaleNow(term, view, ctx);
-      if (s === 0 && term.toggle) {
-        return restoreScale(
-          term,
-          ctx.entries,
-          ctx.cursor,
-          ctx.estimates[term.name],
-          current(term, view),
-        );
-      }
-      return s;
+      return s === 0 && term.toggle ? restoredScale(term, view, ctx) : s;
     },
     set: (_, value, ctx) => scaledSet(term, ctx.estimates[term.name], value),
     range: (_, ctx) => ({ min: 0, max: +maxScale(term, ctx.estimates[term.name]).toPrecision(6) }),
@@ -71,13 +66,7 @@ function scaleField(term: Term, why: string): Field {
         ? `No estimate to scale: this design's ${term.label} was zero at its origin (${why})`
         : off(view, ctx)
           ? `${term.label} is off: turn it on to scale it (it comes back at ${scaleText(
-              restoreScale(
-                term,
-                ctx.entries,
-                ctx.cursor,
-                ctx.estimates[term.name],
-                current(term, view),
-              ),
+              restoredScale(term, view, ctx),
             )})`
           : null,
   };
@@ -88,11 +77,8 @@ function termToggle(term: Term): Toggle {
     id: `${term.name}-on`,
     tooltip: `${term.label} on or off (off: zero; on: the scale times the mesh's estimate)`,
     get: (view, ctx) => scaleNow(term, view, ctx) !== 0,
-    set: (view, on, ctx) => {
-      const estimate = ctx.estimates[term.name];
-      const s = restoreScale(term, ctx.entries, ctx.cursor, estimate, current(term, view));
-      return scaledSet(term, estimate, on ? s : 0);
-    },
+    set: (view, on, ctx) =>
+      scaledSet(term, ctx.estimates[term.name], on ? restoredScale(term, view, ctx) : 0),
     disabled: (_, ctx) =>
       noEstimate(term, ctx)
         ? `No estimate: this design's ${term.label} was zero at its origin`
