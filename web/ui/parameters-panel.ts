@@ -113,7 +113,7 @@ const GROUPS: RowGroup[] = [FALL, ...AERO_GROUPS];
 export const COMMIT_DELAY_MS = 600;
 
 /** The panel's context at a cursor: the history and each term's estimate (term-scales.ts). */
-export function panelContext(view: ParameterView, history: HistoryView): PanelContext {
+function panelContext(view: ParameterView, history: HistoryView): PanelContext {
   const estimates = {} as Record<TermName, TermValues>;
   for (const term of Object.values(TERMS)) {
     const now = termValues(term, (key) => valueAt(view, key));
@@ -126,6 +126,8 @@ export class ParametersPanel {
   private readonly inputs = new Map<HTMLInputElement, { field: Field; row: Row }>();
   private readonly toggles = new Map<HTMLInputElement, Toggle>();
   private view: ParameterView | null = null;
+  /** The history shown with `view` (a refused value shows both again). */
+  private history: HistoryView = { entries: [], cursor: 0 };
   private ctx: PanelContext | null = null;
   /** The input whose change waits to be committed, and its timer. */
   private pending: { input: HTMLInputElement; timer: number } | null = null;
@@ -202,6 +204,7 @@ export class ParametersPanel {
    */
   show(view: ParameterView, history: HistoryView = { entries: [], cursor: 0 }): void {
     this.view = view;
+    this.history = history;
     const ctx = (this.ctx = panelContext(view, history));
     this.committed = null;
     for (const [input, { field, row: r }] of this.inputs) {
@@ -272,7 +275,7 @@ export class ParametersPanel {
     if (refusal !== null) {
       if (preview) return false;
       this.onRefused(`${refusal}; the design is unchanged`);
-      this.show(view, { entries: ctx.entries as HistoryView['entries'], cursor: ctx.cursor });
+      this.show(view, this.history);
       return false;
     }
     this.onChange(field.set(view, shown / scale, ctx), preview);
