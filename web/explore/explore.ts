@@ -5,7 +5,7 @@
 // on the solve worker (solve-client.ts); their answers are committed through the core
 // worker's design document (`commitEntries`: one undo step, refused if the design changed
 // meanwhile), so undo, links and autosave take them as any edit.
-import { Raycaster, Vector2, Vector3 } from 'three';
+import { Vector3 } from 'three';
 import type { Snapshot } from '../design/view-model.js';
 import type { Progress } from '../steer/budget.js';
 import type { App } from '../ui/app.js';
@@ -25,7 +25,7 @@ import type {
   LandAnswer,
   SolveInput,
 } from './solve-protocol.js';
-import { groundPoint, SteerMarks } from './steer-marks.js';
+import { groundPoint, SteerMarks, viewRay } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
 import { element } from '../ui/mesh-import-dialog.js';
 import { button, fileInput as makeFileInput } from '../ui/share-actions.js';
@@ -474,10 +474,9 @@ export class Explore {
     e.preventDefault();
     this.extendStroke(e);
     // Pressed on the body's start: the path starts there (the release point kept).
-    const view = this.app.preview.view;
-    const r = view.container.getBoundingClientRect();
-    const s = view.toScreen(new Vector3(f[1], f[2], f[3]));
-    if (Math.hypot(e.clientX - r.left - s.x, e.clientY - r.top - s.y) <= START_SNAP) {
+    const at = this.viewPoint(e);
+    const s = this.app.preview.view.toScreen(new Vector3(f[1], f[2], f[3]));
+    if (Math.hypot(at.x - s.x, at.y - s.y) <= START_SNAP) {
       this.stroke.points[0] = this.stroke.start;
     }
   }
@@ -486,16 +485,8 @@ export class Explore {
   private extendStroke(e: PointerEvent): void {
     const stroke = this.stroke;
     if (!stroke) return;
-    const view = this.app.preview.view;
-    const r = view.container.getBoundingClientRect();
-    const ndc = new Vector2(
-      ((e.clientX - r.left) / r.width) * 2 - 1,
-      1 - ((e.clientY - r.top) / r.height) * 2,
-    );
-    const ray = new Raycaster();
-    ray.setFromCamera(ndc, view.camera);
-    const o = ray.ray.origin;
-    const d = ray.ray.direction;
+    const at = this.viewPoint(e);
+    const { origin: o, direction: d } = viewRay(this.app.preview.view, at.x, at.y);
     const p = rayOnPlane([o.x, o.y, o.z], [d.x, d.y, d.z], stroke.start, stroke.normal);
     if (!p) return;
     stroke.points.push(p);
@@ -625,16 +616,18 @@ export class Explore {
     this.ui.status.textContent = text;
   }
 
+  /** A pointer's position in the preview's CSS px. */
+  private viewPoint(e: PointerEvent): { x: number; y: number } {
+    const r = this.app.preview.view.container.getBoundingClientRect();
+    return { x: e.clientX - r.left, y: e.clientY - r.top };
+  }
+
   private installPointer(): void {
     const view = this.app.preview.view;
     const surface = view.surface;
     let down: { x: number; y: number } | null = null;
-    const local = (e: PointerEvent) => {
-      const r = view.container.getBoundingClientRect();
-      return { x: e.clientX - r.left, y: e.clientY - r.top };
-    };
     surface.addEventListener('pointerdown', (e) => {
-      if (e.button === 0 && !this.drawArmed) down = local(e);
+      if (e.button === 0 && !this.drawArmed) down = this.viewPoint(e);
     });
     // "Draw path": the press is taken before the orbit controls see it (capture, on the
     // container), so they are off for the whole stroke.
@@ -657,13 +650,13 @@ export class Explore {
     surface.addEventListener('pointercancel', strokeEnds(false));
     surface.addEventListener('pointermove', (e) => {
       if (!this.overlay.visible || e.buttons !== 0) return;
-      const p = local(e);
+      const p = this.viewPoint(e);
       const i = this.overlay.pick(p.x, p.y);
       if (i !== this.overlay.highlighted) this.overlay.highlight(i);
       surface.style.cursor = i >= 0 || this.landArmed ? 'pointer' : '';
     });
     surface.addEventListener('pointerup', (e) => {
-      const p = local(e);
+      const p = this.viewPoint(e);
       const start = down;
       down = null;
       if (!start || Math.hypot(p.x - start.x, p.y - start.y) > CLICK_SLOP) return;

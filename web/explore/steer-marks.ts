@@ -72,6 +72,15 @@ export class SteerMarks {
   }
 }
 
+/** The ray from the camera through (x, y) (view CSS px). */
+export function viewRay(view: View, x: number, y: number): THREE.Ray {
+  const { width, height } = view.size();
+  const ndc = new THREE.Vector2((x / width) * 2 - 1, 1 - (y / height) * 2);
+  const ray = new THREE.Raycaster();
+  ray.setFromCamera(ndc, view.camera);
+  return ray.ray;
+}
+
 /** Where a ray from the camera through (x, y) (view CSS px) meets the plane y = ground. */
 export function groundPoint(
   view: View,
@@ -79,11 +88,7 @@ export function groundPoint(
   y: number,
   ground: number,
 ): { x: number; z: number } | null {
-  const { width, height } = view.size();
-  const ndc = new THREE.Vector2((x / width) * 2 - 1, 1 - (y / height) * 2);
-  const ray = new THREE.Raycaster();
-  ray.setFromCamera(ndc, view.camera);
-  const hit = ray.ray.intersectPlane(
+  const hit = viewRay(view, x, y).intersectPlane(
     new THREE.Plane(new THREE.Vector3(0, 1, 0), -ground),
     new THREE.Vector3(),
   );
