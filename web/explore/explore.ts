@@ -6,6 +6,7 @@
 // worker's design document (`commitEntries`: one undo step, refused if the design changed
 // meanwhile), so undo, links and autosave take them as any edit.
 import { Vector3 } from 'three';
+import { FRAME_OFFSETS } from '../design/trajectory.js';
 import type { Snapshot } from '../design/view-model.js';
 import type { Progress } from '../steer/budget.js';
 import type { App } from '../ui/app.js';
@@ -457,11 +458,13 @@ export class Explore {
       return;
     }
     const f = trajectory.frames;
+    const p = FRAME_OFFSETS.position; // the first frame's
+    const start: Vec3 = [f[p], f[p + 1], f[p + 2]];
     const orbit = this.app.preview.orbit;
     this.stroke = {
       pointerId: e.pointerId,
       points: [],
-      start: [f[1], f[2], f[3]],
+      start,
       normal,
       orbitWas: orbit.enabled,
     };
@@ -475,7 +478,7 @@ export class Explore {
     this.extendStroke(e);
     // Pressed on the body's start: the path starts there (the release point kept).
     const at = this.viewPoint(e);
-    const s = this.app.preview.view.toScreen(new Vector3(f[1], f[2], f[3]));
+    const s = this.app.preview.view.toScreen(new Vector3(...start));
     if (Math.hypot(at.x - s.x, at.y - s.y) <= START_SNAP) {
       this.stroke.points[0] = this.stroke.start;
     }

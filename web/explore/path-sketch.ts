@@ -3,6 +3,7 @@
 // start that faces the camera, the time the current fall first comes down to a height, and
 // the stroke thinned into the rows of a path CSV (formats.md; web/steer/path-csv.ts reads it).
 // docs/steering.md "Drawing the path" says how the times are assigned and where the limits are.
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 
 export type Vec3 = readonly [number, number, number];
 
@@ -56,23 +57,19 @@ export interface HeightClock {
 }
 
 /**
- * The clock of a fall packed as the core packs it (`stride` doubles a frame: t, px, py, pz, …).
+ * The clock of a fall packed as the core packs it (design/trajectory.ts FRAME_OFFSETS).
  * A height at or above the start is reached at the start's time; between frames the time is
  * interpolated linearly; below the lowest point it goes on at the last descent speed.
  */
-export function heightClock(
-  frames: ArrayLike<number>,
-  frameCount: number,
-  stride = 23,
-): HeightClock {
+export function heightClock(frames: ArrayLike<number>, frameCount: number): HeightClock {
   if (frameCount < 1) throw new RangeError('heightClock: a fall of no frames');
   const t = new Float64Array(frameCount);
   const y = new Float64Array(frameCount);
   /** The running minimum of the height: where the fall has come down to by frame i. */
   const low = new Float64Array(frameCount);
   for (let i = 0; i < frameCount; i++) {
-    t[i] = frames[i * stride];
-    y[i] = frames[i * stride + 2];
+    t[i] = frames[i * FRAME_STRIDE + FRAME_OFFSETS.t];
+    y[i] = frames[i * FRAME_STRIDE + FRAME_OFFSETS.position + 1];
     low[i] = i === 0 ? y[0] : Math.min(low[i - 1], y[i]);
   }
   const last = frameCount - 1;

@@ -2,7 +2,7 @@
 // the release's vertical, tilt (the body's y axis from the world's, as stats.md `tilt_max`)
 // and spin rate about the world vertical (|ŷ · R ω| / 2π, as stats.md `spin_rate`); and the
 // band of an ensemble: the 10th and 90th percentiles over the worlds still falling.
-import { FRAME_STRIDE } from '../design/trajectory.js';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 
 export const QUANTITIES = [
   { key: 'height', label: 'Height', unit: 'm' },
@@ -25,10 +25,14 @@ export function seriesOf(
   const out = Object.fromEntries(QUANTITIES.map((q) => [q.key, new Float64Array(count)])) as Series;
   for (let i = 0; i < count; i++) {
     const o = (first + i) * FRAME_STRIDE;
-    const [px, py, pz] = [frames[o + 1], frames[o + 2], frames[o + 3]];
-    const [qx, qy, qz, qw] = [frames[o + 4], frames[o + 5], frames[o + 6], frames[o + 7]];
-    const [vx, vy, vz] = [frames[o + 8], frames[o + 9], frames[o + 10]];
-    const [wx, wy, wz] = [frames[o + 11], frames[o + 12], frames[o + 13]];
+    const p = o + FRAME_OFFSETS.position;
+    const q = o + FRAME_OFFSETS.orientation;
+    const v = o + FRAME_OFFSETS.velocity;
+    const w = o + FRAME_OFFSETS.angularVelocity;
+    const [px, py, pz] = [frames[p], frames[p + 1], frames[p + 2]];
+    const [qx, qy, qz, qw] = [frames[q], frames[q + 1], frames[q + 2], frames[q + 3]];
+    const [vx, vy, vz] = [frames[v], frames[v + 1], frames[v + 2]];
+    const [wx, wy, wz] = [frames[w], frames[w + 1], frames[w + 2]];
     // The second row of R(q): the world y components of the body axes.
     const ryx = 2 * (qx * qy + qz * qw);
     const ryy = 1 - 2 * (qx * qx + qz * qz);

@@ -4,7 +4,7 @@
 // (the charts share one cursor), and exports of the numbers (CSV) and the picture (PNG).
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import { FRAME_STRIDE } from '../design/trajectory.js';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 import type { PackedTrajectory } from '../design/view-model.js';
 import { download } from '../ui/download.js';
 import { button } from '../ui/share-actions.js';
@@ -132,9 +132,9 @@ export class PlotsPanel {
       }
     }
     this.band = e ? bandOf(worlds, length) : null;
-    const lastT = n > 0 ? t.frames[(n - 1) * FRAME_STRIDE] : 0;
+    const lastT = n > 0 ? t.frames[(n - 1) * FRAME_STRIDE + FRAME_OFFSETS.t] : 0;
     this.time = Array.from({ length }, (_, i) =>
-      i < n ? t.frames[i * FRAME_STRIDE] : lastT + (i - n + 1) / t.fps,
+      i < n ? t.frames[i * FRAME_STRIDE + FRAME_OFFSETS.t] : lastT + (i - n + 1) / t.fps,
     );
     const width = this.chartWidth();
     for (const q of QUANTITIES) {

@@ -3,7 +3,7 @@
 // of the landings (radius_50, radius_90) about their mean; one world highlighted under the
 // pointer. Owns only these three.js objects; the worlds come from the solve worker.
 import * as THREE from 'three';
-import { FRAME_STRIDE } from '../design/trajectory.js';
+import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 import { PolylineBuffer } from '../render/line-buffers.js';
 import type { View } from '../render/view.js';
 import type { EnsembleAnswer } from './solve-protocol.js';
@@ -97,7 +97,7 @@ export class VariationsOverlay {
       const first = answer.offsets[w];
       const count = answer.offsets[w + 1] - first;
       trail.set(count, (i, out, at) => {
-        const o = (first + i) * FRAME_STRIDE + 1;
+        const o = (first + i) * FRAME_STRIDE + FRAME_OFFSETS.position;
         out[at] = f[o];
         out[at + 1] = f[o + 1];
         out[at + 2] = f[o + 2];
@@ -165,7 +165,7 @@ export class VariationsOverlay {
       const last = answer.offsets[w + 1];
       const step = Math.max(1, Math.floor((last - first) / 120));
       for (let i = first; i < last; i += step) {
-        const o = i * FRAME_STRIDE + 1;
+        const o = i * FRAME_STRIDE + FRAME_OFFSETS.position;
         test(w, f[o], f[o + 1], f[o + 2]);
       }
     }
