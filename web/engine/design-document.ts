@@ -193,6 +193,11 @@ export class DesignDocument {
     return this.cursorAt;
   }
 
+  /** How many entries the history holds, the undone ones after the cursor included. */
+  get entryCount(): number {
+    return this.entries.length;
+  }
+
   /** Every entry, the undone ones after the cursor included (copies). */
   history(): HistoryEntry[] {
     return structuredClone(this.entries);

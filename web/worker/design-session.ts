@@ -176,7 +176,7 @@ export class DesignSession {
     return {
       design: document.designAt(document.cursor),
       contactVertices: document.mesh ? document.mesh.vertices.slice() : null,
-      basis: { cursor: document.cursor, entries: document.history().length },
+      basis: { cursor: document.cursor, entries: document.entryCount },
     };
   }
 
@@ -186,7 +186,7 @@ export class DesignSession {
    */
   commitEntries(entries: HistoryEntry[], basis: SolveInput['basis']): Snapshot {
     const document = this.current();
-    if (document.cursor !== basis.cursor || document.history().length !== basis.entries) {
+    if (document.cursor !== basis.cursor || document.entryCount !== basis.entries) {
       throw new InputError(
         'the design changed while this was being worked out; nothing was applied (try again)',
       );
