@@ -7,14 +7,11 @@ import { parentPort, workerData } from 'node:worker_threads';
 import { CoreError } from '../core/core.js';
 import { loadCore } from '../core/load-node.js';
 import type { WasmModule } from '../core/load-node.js';
-import { FRAME_STRIDE } from '../design/trajectory.js';
-import type { PreparedScene } from '../scene/run.js';
-import { simulateObject } from '../scene/run.js';
+import type { ObjectFall, PreparedScene } from '../scene/run.js';
+import { simulateObjectFall } from '../scene/run.js';
 
 /** The worker's reply for one object. */
-export type SceneWorkerReply =
-  | { index: number; frames: Float64Array; frameCount: number; end: string }
-  | { index: number; error: string; badInput: boolean };
+export type SceneWorkerReply = ObjectFall | { index: number; error: string; badInput: boolean };
 
 const port = parentPort;
 if (!port) throw new Error('scene-worker.ts runs as a worker thread');
@@ -28,15 +25,8 @@ const { prepared, module } = workerData as SceneWorkerData;
 const core = await loadCore(module);
 port.on('message', (index: number) => {
   try {
-    const result = simulateObject(core, prepared, index);
-    const frames = result.frames.slice(0, result.frameCount * FRAME_STRIDE);
-    const reply: SceneWorkerReply = {
-      index,
-      frames,
-      frameCount: result.frameCount,
-      end: result.end,
-    };
-    port.postMessage(reply, [frames.buffer]);
+    const fall = simulateObjectFall(core, prepared, index);
+    port.postMessage(fall satisfies SceneWorkerReply, [fall.frames.buffer]);
   } catch (error) {
     const reply: SceneWorkerReply = {
       index,

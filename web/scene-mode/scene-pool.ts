@@ -1,18 +1,14 @@
 // The editor's pool of scene workers (2 to 4 module workers, each with its own core): the
 // first prepares the scene, the others are given it, and the objects go out one at a time to
 // whichever worker is free (two in flight each, so none waits for its next), through the
-// scene runner's runScene (web/scene/run.ts) as `hedgehog scene` runs them. A run can be
-// cancelled: no more objects are sent and the replies still on their way are dropped; the
-// workers stay up (their cores loaded) for the next run.
-import type { SimEnd, SimulationResult } from '../core/core.js';
+// scene runner's runScene and poolRunner (web/scene/run.ts), as `hedgehog scene` runs them.
+// A run can be cancelled: no more objects are sent and the replies still on their way are
+// dropped; the workers stay up (their cores loaded) for the next run.
 import type { Design } from '../design/types.js';
 import type { ObjectRunner, PreparedScene, SceneRun } from '../scene/run.js';
-import { runScene } from '../scene/run.js';
+import { poolRunner, runScene } from '../scene/run.js';
 import type { SceneFile } from '../scene/scene-document.js';
 import type { SceneCalls, SceneCallType, SceneWorkerMessage } from './scene-protocol.js';
-
-/** Objects sent to a worker ahead of its replies. */
-const IN_FLIGHT = 2;
 
 /** A run stopped by cancel() (not an error to show as one). */
 export class SceneCancelled extends Error {
@@ -144,43 +140,14 @@ export class ScenePool {
   }
 
   private runner(workers: SceneWorker[], generation: number): ObjectRunner {
-    return (indices, onDone) =>
-      new Promise<SimulationResult[]>((resolve, reject) => {
-        const results = new Array<SimulationResult>(indices.length);
-        if (indices.length === 0) {
-          resolve(results);
-          return;
-        }
-        let next = 0;
-        let finished = 0;
-        let failed = false;
-        const feed = (worker: SceneWorker) => {
-          if (failed || next >= indices.length) return;
-          if (generation !== this.generation) {
-            failed = true;
-            reject(new SceneCancelled());
-            return;
-          }
-          const slot = next++;
-          worker.call('run', { index: indices[slot] }).then(
-            (r) => {
-              if (failed) return;
-              results[slot] = { frames: r.frames, frameCount: r.frameCount, end: r.end as SimEnd };
-              onDone(r.index);
-              if (++finished === indices.length) resolve(results);
-              else feed(worker);
-            },
-            (error: Error) => {
-              if (failed) return;
-              failed = true;
-              reject(
-                new SceneWorkerError(`object ${indices[slot]}: ${error.message}`, 'InputError'),
-              );
-            },
-          );
-        };
-        for (const worker of workers) for (let k = 0; k < IN_FLIGHT; k++) feed(worker);
-      });
+    return poolRunner(
+      workers.length,
+      (w, index) =>
+        workers[w].call('run', { index }).catch((error: Error) => {
+          throw new SceneWorkerError(`object ${index}: ${error.message}`, 'InputError');
+        }),
+      () => (generation !== this.generation ? new SceneCancelled() : null),
+    );
   }
 
   dispose(): void {

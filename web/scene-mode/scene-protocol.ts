@@ -2,7 +2,7 @@
 // and a type, each reply the same id. Plain data: the prepared scene crosses as it is, each
 // object's frames as a transferred buffer.
 import type { Design } from '../design/types.js';
-import type { PreparedScene } from '../scene/run.js';
+import type { ObjectFall, PreparedScene } from '../scene/run.js';
 import type { SceneFile } from '../scene/scene-document.js';
 
 export interface SceneCalls {
@@ -11,10 +11,7 @@ export interface SceneCalls {
   /** Keeps a scene another worker prepared, to run its objects. */
   load: { args: { prepared: PreparedScene }; result: null };
   /** One object's fall (its frames in the core's packed layout). */
-  run: {
-    args: { index: number };
-    result: { index: number; frames: Float64Array; frameCount: number; end: string };
-  };
+  run: { args: { index: number }; result: ObjectFall };
   /** A preset's design (history empty), to add to the scene. */
   preset: { args: { name: string }; result: Design };
   /** The designs a scene link holds, each restored with its history (share/scene-link.ts). */

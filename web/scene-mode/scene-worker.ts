@@ -6,12 +6,11 @@
 import createHedgehogCore from '../../build/wasm/hedgehog-core.mjs';
 import wasmUrl from '../../build/wasm/hedgehog-core.wasm?url';
 import { HedgehogCore } from '../core/core.js';
-import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
 import { DesignDocument } from '../engine/design-document.js';
 import { buildPreset } from '../engine/preset-library.js';
 import type { PreparedScene } from '../scene/run.js';
-import { prepareScene, simulateObject } from '../scene/run.js';
+import { prepareScene, simulateObjectFall } from '../scene/run.js';
 import type { SceneDesign } from '../scene/scene.js';
 import { parseScene } from '../scene/validate.js';
 import { decodeLink, originFingerprint, presetNameOf } from '../share/link.js';
@@ -59,12 +58,9 @@ async function handle(request: SceneRequest): Promise<unknown> {
     case 'load':
       prepared = request.prepared;
       return null;
-    case 'run': {
+    case 'run':
       if (!prepared) throw new Error('no scene prepared');
-      const result = simulateObject(c, prepared, request.index);
-      const frames = result.frames.slice(0, result.frameCount * FRAME_STRIDE);
-      return { index: request.index, frames, frameCount: result.frameCount, end: result.end };
-    }
+      return simulateObjectFall(c, prepared, request.index);
     case 'preset':
       return buildPreset(c, assets, request.name);
     case 'openLinks':

@@ -4,6 +4,7 @@
 // whatever runs the objects and in whichever order they finish.
 import type { HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.js';
 import type { Trajectory } from '../design/trajectory.js';
+import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
 import { bodyMesh, scaledMesh } from '../engine/body-mesh.js';
 import { DesignDocument } from '../engine/design-document.js';
@@ -112,6 +113,24 @@ export function simulateObject(
   });
 }
 
+/** Object i's fall as a worker sends it back: its frames cut to their length (to transfer). */
+export interface ObjectFall {
+  index: number;
+  frames: Float64Array<ArrayBuffer>;
+  frameCount: number;
+  end: SimulationResult['end'];
+}
+
+/** simulateObject in a worker: the fall with its frames in a buffer of their own. */
+export function simulateObjectFall(
+  core: HedgehogCore,
+  prepared: PreparedScene,
+  index: number,
+): ObjectFall {
+  const { frames, frameCount, end } = simulateObject(core, prepared, index);
+  return { index, frames: frames.slice(0, frameCount * FRAME_STRIDE), frameCount, end };
+}
+
 export interface SceneObject {
   draw: ObjectDraw;
   /** Its own keys: with its design's fields scaled they make its design (objectDesign). */
@@ -137,6 +156,56 @@ export function inThreadRunner(core: HedgehogCore, prepared: PreparedScene): Obj
       const result = simulateObject(core, prepared, i);
       onDone(i);
       return result;
+    });
+}
+
+/** Objects sent to a worker ahead of its replies: one running, one waiting in its queue. */
+const IN_FLIGHT = 2;
+
+/**
+ * The runner of a pool of `workers` workers (the CLI's threads, the editor's Web Workers):
+ * `run(w, index)` has worker w simulate object `index`. Each worker is kept IN_FLIGHT objects
+ * ahead, so that it never waits for its next one; the next goes to whichever replies first.
+ * The first failure rejects the run and nothing more is sent, the replies still on their way
+ * dropped; so does `stopped()` (checked before each object is sent) giving an error.
+ */
+export function poolRunner(
+  workers: number,
+  run: (worker: number, index: number) => Promise<SimulationResult>,
+  stopped: () => Error | null = () => null,
+): ObjectRunner {
+  return (indices, onDone) =>
+    new Promise<SimulationResult[]>((resolve, reject) => {
+      const results = new Array<SimulationResult>(indices.length);
+      if (indices.length === 0) {
+        resolve(results);
+        return;
+      }
+      let next = 0;
+      let finished = 0;
+      let failed = false;
+      const fail = (error: unknown) => {
+        if (failed) return;
+        failed = true;
+        reject(error);
+      };
+      const feed = (worker: number) => {
+        if (failed || next >= indices.length) return;
+        const stop = stopped();
+        if (stop) {
+          fail(stop);
+          return;
+        }
+        const slot = next++;
+        run(worker, indices[slot]).then((result) => {
+          if (failed) return;
+          results[slot] = result;
+          onDone(indices[slot]);
+          if (++finished === indices.length) resolve(results);
+          else feed(worker);
+        }, fail);
+      };
+      for (let w = 0; w < workers; w++) for (let k = 0; k < IN_FLIGHT; k++) feed(w);
     });
 }
 
