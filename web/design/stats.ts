@@ -81,7 +81,7 @@ const DEGREES = 180 / Math.PI;
  * Row 1 of the rotation matrix of q (body → world): the world-vertical component of a body
  * vector v is row · v. Normalises q, so a slightly non-unit quaternion is harmless.
  */
-function verticalRow(q: Quat): Vec3 {
+export function verticalRow(q: Quat): Vec3 {
   const [x, y, z, w] = q;
   const s = 2 / (x * x + y * y + z * z + w * w);
   return [s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x)];

@@ -2,6 +2,7 @@
 // the release's vertical, tilt (the body's y axis from the world's, as stats.md `tilt_max`)
 // and spin rate about the world vertical (|ŷ · R ω| / 2π, as stats.md `spin_rate`); and the
 // band of an ensemble: the 10th and 90th percentiles over the worlds still falling.
+import { verticalRow } from '../design/stats.js';
 import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 
 export const QUANTITIES = [
@@ -30,13 +31,10 @@ export function seriesOf(
     const v = o + FRAME_OFFSETS.velocity;
     const w = o + FRAME_OFFSETS.angularVelocity;
     const [px, py, pz] = [frames[p], frames[p + 1], frames[p + 2]];
-    const [qx, qy, qz, qw] = [frames[q], frames[q + 1], frames[q + 2], frames[q + 3]];
     const [vx, vy, vz] = [frames[v], frames[v + 1], frames[v + 2]];
     const [wx, wy, wz] = [frames[w], frames[w + 1], frames[w + 2]];
-    // The second row of R(q): the world y components of the body axes.
-    const ryx = 2 * (qx * qy + qz * qw);
-    const ryy = 1 - 2 * (qx * qx + qz * qz);
-    const ryz = 2 * (qy * qz - qx * qw);
+    // The world y components of the body axes, as stats.ts reads tilt and spin.
+    const [ryx, ryy, ryz] = verticalRow([frames[q], frames[q + 1], frames[q + 2], frames[q + 3]]);
     out.height[i] = py;
     out.speed[i] = Math.hypot(vx, vy, vz);
     out.sideways[i] = Math.hypot(px - release[0], pz - release[2]);
