@@ -30,6 +30,7 @@ import { groundPoint, SteerMarks, viewRay } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
 import { element } from '../ui/mesh-import-dialog.js';
 import { button, fileInput as makeFileInput } from '../ui/share-actions.js';
+import type { ShareActions } from '../ui/share-actions.js';
 
 export const ENSEMBLE_COUNT = 32;
 /** ms after the last change before the worlds are worked out again. */
@@ -91,7 +92,10 @@ export class Explore {
     fileInput: HTMLInputElement;
   };
 
-  constructor(private readonly app: App) {
+  constructor(
+    private readonly app: App,
+    share: ShareActions,
+  ) {
     const view = app.preview.view;
     this.overlay = new VariationsOverlay(view);
     this.marks = new SteerMarks(view);
@@ -241,7 +245,15 @@ export class Explore {
     cancel.addEventListener('click', () => this.cancel());
     this.installPointer();
     this.installDrop();
-    this.addFileMenuItem();
+    // "Follow path…" in the File menu too.
+    share.addMenuItems(
+      share.menuItem(
+        'follow-path-menu',
+        'Follow path…',
+        'Fit the design to follow a target path (CSV)',
+        () => this.ui.fileInput.click(),
+      ),
+    );
     app.snapshotListeners.push((s) => this.snapshotShown(s));
     app.playback.onChange(() => this.plots.setPlayhead(app.playback.time));
   }
@@ -707,21 +719,6 @@ export class Explore {
       e.stopPropagation();
       void this.followFile(file);
     });
-  }
-
-  /** "Follow path…" in the File menu (share-actions.ts builds the menu, before this). */
-  private addFileMenuItem(): void {
-    const menu = document.getElementById('file-menu') as HTMLDetailsElement | null;
-    const item = button(
-      'follow-path-menu',
-      'Follow path…',
-      'Fit the design to follow a target path (CSV)',
-      () => {
-        menu?.removeAttribute('open');
-        this.ui.fileInput.click();
-      },
-    );
-    menu?.querySelector('.file-menu-items')?.append(item);
   }
 }
 

@@ -73,7 +73,7 @@ export async function startEditor(worker: CoreClient): Promise<void> {
   // The tests' window on the editor: only in the test build (left out of production).
   const hook: TestHook | null = __HEDGEHOG_TEST_HOOKS__ ? installTestHook(app) : null;
   const share = new ShareActions(app);
-  const explore = new Explore(app);
+  const explore = new Explore(app, share);
   if (__HEDGEHOG_TEST_HOOKS__) installExploreHook(explore);
   app.onPresetLoaded = (name) => share.presetLoaded(name);
   const loading = document.getElementById('loading') as HTMLElement;
