@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { TriangleMesh } from '../core/core.js';
 import type { SceneRun } from '../scene/run.js';
+import { diskNormal } from '../scene/emitter.js';
 import type { Emitter } from '../scene/scene.js';
 import type { SceneFile } from '../scene/scene-document.js';
 import type { Stage } from '../render/stage.js';
@@ -510,12 +511,13 @@ export class SceneView {
   }
 }
 
-/** The horizontal direction of the wind (+x without one) and the one across it. */
+/**
+ * The horizontal direction of the wind (+x without one), a standing disk's normal as the
+ * objects are drawn in it (emitter.ts diskNormal), and the one across it.
+ */
 function horizontalAcross(wind: readonly number[]): { normal: THREE.Vector3; side: THREE.Vector3 } {
-  const h = Math.hypot(wind[0], wind[2]);
-  const normal =
-    h < 1e-12 ? new THREE.Vector3(1, 0, 0) : new THREE.Vector3(wind[0] / h, 0, wind[2] / h);
-  return { normal, side: new THREE.Vector3(-normal.z, 0, normal.x) };
+  const [nx, nz] = diskNormal(wind);
+  return { normal: new THREE.Vector3(nx, 0, nz), side: new THREE.Vector3(-nz, 0, nx) };
 }
 
 /** A design's mesh as three.js geometry (a 3 cm octahedron without one). */

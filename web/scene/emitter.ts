@@ -28,7 +28,7 @@ export function emitterPoint(emitter: Emitter, u: readonly number[], wind: Vec3)
       const a = r * Math.cos(angle);
       const b = r * Math.sin(angle);
       if (emitter.horizontal) return [cx + a, cy, cz + b];
-      const [nx, nz] = facing(wind);
+      const [nx, nz] = diskNormal(wind);
       // In-plane axes: horizontal (−n_z, 0, n_x) and vertical y.
       return [cx - a * nz, cy + b, cz + a * nx];
     }
@@ -36,7 +36,7 @@ export function emitterPoint(emitter: Emitter, u: readonly number[], wind: Vec3)
 }
 
 /** The horizontal unit normal (x, z) of a vertical disk: along the wind, else +x. */
-function facing(wind: Vec3): [number, number] {
+export function diskNormal(wind: readonly number[]): [number, number] {
   const h = Math.hypot(wind[0], wind[2]);
   return h < 1e-9 ? [1, 0] : [wind[0] / h, wind[2] / h];
 }
