@@ -212,9 +212,8 @@ export class SceneMode {
   /** A change of one setting (an input): refused values put back, with the reader's message. */
   private setValue(path: string, value: unknown, label: string, preview = false): void {
     const before = valueAtPath(this.doc.committed, path);
-    const word = label === 'count' ? 'count' : label;
     this.tryChange(
-      `${word} ${String(before)} → ${String(value)}`,
+      `${label} ${String(before)} → ${String(value)}`,
       (f) => withValue(f, path, value),
       preview,
     );
