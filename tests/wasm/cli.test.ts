@@ -18,11 +18,19 @@ describe('hedgehog preset / eval / edit / simulate', () => {
   it('lists the presets', () => {
     const run = hedgehog('preset', '--list');
     expect(run.status).toBe(0);
-    expect(run.stdout.split('\n')).toEqual(expect.arrayContaining(['leaf', 'sphere', 'maple-seed']));
+    expect(run.stdout.split('\n')).toEqual(
+      expect.arrayContaining(['leaf', 'sphere', 'maple-seed']),
+    );
   });
 
   it('evaluates c_F and c_T at directions, normalising them', () => {
-    writeFileSync(file('dirs.json'), JSON.stringify([[0, 2, 0], [1, 0, 0]]));
+    writeFileSync(
+      file('dirs.json'),
+      JSON.stringify([
+        [0, 2, 0],
+        [1, 0, 0],
+      ]),
+    );
     const run = hedgehog('eval', file('leaf.json'), '--dirs', file('dirs.json'));
     expect(run.status).toBe(0);
     const out = JSON.parse(run.stdout);
@@ -33,8 +41,18 @@ describe('hedgehog preset / eval / edit / simulate', () => {
   });
 
   it('edits: the history grows by the entry and the field changes', () => {
-    writeFileSync(file('edit.json'), JSON.stringify({ field: 'force', op: 'scale', indices: [10, 11, 12], factor: 2 }));
-    const run = hedgehog('edit', file('leaf.json'), '--op', file('edit.json'), '-o', file('edited.json'));
+    writeFileSync(
+      file('edit.json'),
+      JSON.stringify({ field: 'force', op: 'scale', indices: [10, 11, 12], factor: 2 }),
+    );
+    const run = hedgehog(
+      'edit',
+      file('leaf.json'),
+      '--op',
+      file('edit.json'),
+      '-o',
+      file('edited.json'),
+    );
     expect(run.status).toBe(0);
     const edited = JSON.parse(readFileSync(file('edited.json'), 'utf8'));
     expect(edited.history).toHaveLength(1);
@@ -60,28 +78,60 @@ const invalid: [string, (d: any) => void, string][] = [
   ['wrong type', (d) => (d.body.mass = '0.002'), 'body.mass'],
   ['non-positive mass', (d) => (d.body.mass = 0), 'body.mass'],
   ['negative mass', (d) => (d.body.mass = -1), 'body.mass'],
-  ['inertia not positive definite', (d) => (d.body.inertia = [[1, 0, 0], [0, -1, 0], [0, 0, 1]]), 'body.inertia: not positive definite'],
-  ['inertia wrong length', (d) => (d.body.inertia = [[1, 0, 0], [0, 1, 0]]), 'body.inertia'],
+  [
+    'inertia not positive definite',
+    (d) =>
+      (d.body.inertia = [
+        [1, 0, 0],
+        [0, -1, 0],
+        [0, 0, 1],
+      ]),
+    'body.inertia: not positive definite',
+  ],
+  [
+    'inertia wrong length',
+    (d) =>
+      (d.body.inertia = [
+        [1, 0, 0],
+        [0, 1, 0],
+      ]),
+    'body.inertia',
+  ],
   ['coefficient rows missing', (d) => d.force.coefficients.pop(), 'force.coefficients'],
-  ['coefficient not a number', (d) => (d.torque.coefficients[5][1] = null), 'torque.coefficients[5][1]'],
+  [
+    'coefficient not a number',
+    (d) => (d.torque.coefficients[5][1] = null),
+    'torque.coefficients[5][1]',
+  ],
   ['vector of wrong length', (d) => (d.initial.position = [0, 1]), 'initial.position'],
   ['wrong format', (d) => (d.format = 'something-else'), 'format'],
   ['unknown version', (d) => (d.version = 99), 'version'],
-  ['history index out of range', (d) => (d.history = [{ field: 'force', op: 'scale', indices: [900], factor: 2 }]), 'history[0].indices[0]'],
-  ['history unknown op', (d) => (d.history = [{ field: 'force', op: 'explode', indices: [1] }]), 'history[0].op'],
+  [
+    'history index out of range',
+    (d) => (d.history = [{ field: 'force', op: 'scale', indices: [900], factor: 2 }]),
+    'history[0].indices[0]',
+  ],
+  [
+    'history unknown op',
+    (d) => (d.history = [{ field: 'force', op: 'explode', indices: [1] }]),
+    'history[0].op',
+  ],
 ];
 
 describe('bad input', () => {
-  it.each(invalid)('%s: exit 2, message names the key, nothing written', (_what, change, message) => {
-    const design = structuredClone(leaf);
-    change(design);
-    writeFileSync(file('bad.json'), JSON.stringify(design));
-    const out = file(`out-${Math.random().toString(36).slice(2)}.json`);
-    const run = hedgehog('simulate', file('bad.json'), '-o', out);
-    expect(run.status).toBe(2);
-    expect(run.stderr).toContain(message);
-    expect(existsSync(out)).toBe(false);
-  });
+  it.each(invalid)(
+    '%s: exit 2, message names the key, nothing written',
+    (_what, change, message) => {
+      const design = structuredClone(leaf);
+      change(design);
+      writeFileSync(file('bad.json'), JSON.stringify(design));
+      const out = file(`out-${Math.random().toString(36).slice(2)}.json`);
+      const run = hedgehog('simulate', file('bad.json'), '-o', out);
+      expect(run.status).toBe(2);
+      expect(run.stderr).toContain(message);
+      expect(existsSync(out)).toBe(false);
+    },
+  );
 
   it('a non-finite number (1e999 reads as Infinity) is refused', () => {
     const text = JSON.stringify(leaf).replace('"density":1.225', '"density":1e999');
@@ -104,7 +154,11 @@ describe('bad input', () => {
     ['factor 0', { field: 'force', op: 'scale', indices: [1], factor: 0 }, 'factor'],
     ['factor 1e12', { field: 'force', op: 'scale', indices: [1], factor: 1e12 }, 'factor'],
     ['empty selection', { field: 'force', op: 'scale', indices: [], factor: 2 }, 'indices'],
-    ['index out of range', { field: 'force', op: 'scale', indices: [500], factor: 2 }, 'indices[0]'],
+    [
+      'index out of range',
+      { field: 'force', op: 'scale', indices: [500], factor: 2 },
+      'indices[0]',
+    ],
     ['unknown field', { field: 'lift', op: 'scale', indices: [1], factor: 2 }, 'field'],
   ])('edit with %s is refused and writes nothing', (_what, edit, message) => {
     writeFileSync(file('bad-edit.json'), JSON.stringify(edit));

@@ -48,14 +48,24 @@ describe('history', () => {
     let design = leaf;
     for (const entry of twentyEdits()) design = applyEdit(core, design, entry);
     expect(design.history).toHaveLength(20);
-    expect(relativeError(flat(design.force.coefficients), flat(leaf.force.coefficients))).toBeGreaterThan(1e-3);
+    expect(
+      relativeError(flat(design.force.coefficients), flat(leaf.force.coefficients)),
+    ).toBeGreaterThan(1e-3);
     const replayed = replayHistory(core, design);
-    expect(relativeError(replayed.force.coefficients, flat(design.force.coefficients))).toBeLessThan(1e-9);
-    expect(relativeError(replayed.torque.coefficients, flat(design.torque.coefficients))).toBeLessThan(1e-9);
+    expect(
+      relativeError(replayed.force.coefficients, flat(design.force.coefficients)),
+    ).toBeLessThan(1e-9);
+    expect(
+      relativeError(replayed.torque.coefficients, flat(design.torque.coefficients)),
+    ).toBeLessThan(1e-9);
   });
 
   it('a design written and read back is unchanged, unknown keys included', () => {
-    let design: Design = { ...leaf, tags: ['autumn'], body: { ...leaf.body, colour: '#a33' } } as Design;
+    let design: Design = {
+      ...leaf,
+      tags: ['autumn'],
+      body: { ...leaf.body, colour: '#a33' },
+    } as Design;
     design = applyEdit(core, design, twentyEdits()[0]);
     const back = parseDesignText(designToJson(design));
     expect(back).toEqual(design);

@@ -38,7 +38,8 @@ describe('shared test vectors', () => {
     const dirs = core.samples(v.samples);
     for (const [index, expected] of Object.entries(v.points as Record<string, number[]>)) {
       const i = Number(index);
-      for (let c = 0; c < 3; c++) expect(Math.abs(dirs[3 * i + c] - expected[c])).toBeLessThan(1e-15);
+      for (let c = 0; c < 3; c++)
+        expect(Math.abs(dirs[3 * i + c] - expected[c])).toBeLessThan(1e-15);
     }
   });
 
