@@ -97,15 +97,11 @@ export class PlotsPanel {
   }
 
   /**
-   * Redraws the charts: at once, but the first time (no chart made yet) in a task of its own
-   * just after the next animation frame, so that making five charts (~40 ms) does not hold
-   * back the first design's frame.
+   * Redraws the charts once in a task of their own just after the next animation frame: the
+   * first design's frame is not held back by making five charts (~40 ms), and the previews
+   * of a drag, which come faster than frames, are charted once a frame, not once each.
    */
   private scheduleRebuild(): void {
-    if (this.charts.size > 0) {
-      this.rebuild();
-      return;
-    }
     if (this.rebuildPending) return;
     this.rebuildPending = true;
     requestAnimationFrame(() =>
@@ -136,12 +132,12 @@ export class PlotsPanel {
     this.time = Array.from({ length }, (_, i) =>
       i < n ? t.frames[i * FRAME_STRIDE + FRAME_OFFSETS.t] : lastT + (i - n + 1) / t.fps,
     );
-    const width = this.chartWidth();
     for (const q of QUANTITIES) {
       const data = this.dataOf(q.key, length);
       const chart = this.charts.get(q.key);
+      // The width is read (a layout) only to make a chart; the ResizeObserver keeps it after.
       if (chart) chart.setData(data);
-      else this.charts.set(q.key, this.makeChart(q.key, q.label, q.unit, width, data));
+      else this.charts.set(q.key, this.makeChart(q.key, q.label, q.unit, this.chartWidth(), data));
     }
   }
 
