@@ -97,6 +97,7 @@ describe('parseDesign fills missing keys with their defaults', () => {
       rotationalDrag: [0, 0, 0],
       rotationalLift: [0, 0, 0],
       gust: { seed: 0, intensity: [0, 0], band: [0.05, 2] },
+      surface: { panels: [], oneSided: 0 },
     });
     expect(design.body.addedMass).toEqual({
       translational: diag(0, 0, 0),

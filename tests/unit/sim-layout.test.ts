@@ -114,6 +114,14 @@ function cases(f: LayoutField): { inside: unknown[]; outside: unknown[] } {
         ],
         outside: [[0, 0, 0, 0]],
       };
+    case 'panels': {
+      const row = (x: number) => [[0.01, 0, 0, 0, x, 0]];
+      const tooMany = new Array(f.length / 6 + 1).fill([0, 0, 0, 0, 1e-4, 0]);
+      return {
+        inside: [[], row(f.min), row(f.max)],
+        outside: [row(below(f.min)), row(above(f.max)), tooMany, [[0, 0, 0, 1]]],
+      };
+    }
   }
 }
 

@@ -118,7 +118,7 @@ describe.each(PRESET_NAMES)('preset %s defaults from the mesh', (name) => {
 });
 
 describe('imported meshes', () => {
-  it('get the same defaults: a thin shell the strip c_R, a closed solid none, both the added mass', async () => {
+  it('get the same defaults: c_R of the finite body (a thin shell the strip c_R times the finite-span factor, a ball none), both the added mass', async () => {
     const cells = 4;
     const vertices: string[] = [];
     const faces: string[] = [];
@@ -134,20 +134,29 @@ describe('imported meshes', () => {
     }
     const obj = new TextEncoder().encode([...vertices, ...faces].join('\n') + '\n');
     const thin = importMeshFile(core, 'plate.obj', obj);
-    const stripped = core.rotationalLift(thin.mesh);
-    expect(thin.design.air.rotationalLift).toEqual(stripped);
-    // An 8 x 4 cm rectangle, normal y: c_R = pi (0.08 * 0.04^2, 0, 0.04 * 0.08^2) m^3.
+    expect(thin.design.air.rotationalLift).toEqual(core.bodyRotationalLift(thin.mesh, 'thin'));
+    // An 8 x 4 cm rectangle, normal y: the strip c_R = pi (0.08 * 0.04^2, 0, 0.04 * 0.08^2) m^3
+    // times Helmbold's kappa(AR) = AR / (2 + sqrt(AR^2 + 4)) with AR = span^2 / area: 2 about
+    // x, 1/2 about z (docs/physics.md).
+    const kappa = (ar: number) => ar / (2 + Math.sqrt(ar * ar + 4));
+    const [sx, , sz] = core.rotationalLift(thin.mesh);
+    expect(Math.abs(sx / (Math.PI * 0.08 * 0.04 ** 2) - 1)).toBeLessThan(1e-9);
+    expect(Math.abs(sz / (Math.PI * 0.04 * 0.08 ** 2) - 1)).toBeLessThan(1e-9);
     const [cx, cy, cz] = thin.design.air.rotationalLift;
-    expect(Math.abs(cx / (Math.PI * 0.08 * 0.04 ** 2) - 1)).toBeLessThan(1e-9);
-    expect(Math.abs(cz / (Math.PI * 0.04 * 0.08 ** 2) - 1)).toBeLessThan(1e-9);
+    expect(Math.abs(cx / (sx * kappa(2)) - 1)).toBeLessThan(1e-6);
+    expect(Math.abs(cz / (sz * kappa(0.5)) - 1)).toBeLessThan(1e-6);
     expect(cy).toBe(0);
+    // The panels of the rotation coupling only where asked for.
+    expect(thin.design.air.surface.panels).toEqual([]);
+    const panelled = importMeshFile(core, 'plate.obj', obj, { surfacePanels: true });
+    expect(panelled.design.air.surface.panels).toHaveLength(16);
     expect(thin.design.body.addedMass).toEqual(
       core.addedMass(thin.mesh, 'thin', thin.design.air.density),
     );
     expect(thin.design.body.addedMass.translational[1][1]).toBeGreaterThan(0);
 
     // The foam ball's closed mesh imports as a solid: the ellipsoid's A (a sphere: half the
-    // displaced air's mass on each axis), no rotational lift.
+    // displaced air's mass on each axis), no rotational lift (as thick as it is wide).
     const ball = new TextEncoder().encode(await publicAssets.readText('meshes/sphere.obj'));
     const solid = importMeshFile(core, 'ball.obj', ball);
     expect(solid.notes.some((n) => n.includes('closed solid'))).toBe(true);

@@ -60,6 +60,7 @@ function badValues(f: LayoutField): { what: string; values: number[] }[] {
   switch (f.check) {
     case 'scalar':
     case 'vector':
+    case 'panels':
       out.push({ what: 'above max', values: withFirst(f.max * 2 + 1) });
       out.push({
         what: f.minInclusive ? 'below min' : 'at the open min',
@@ -186,6 +187,9 @@ describe('simulation limits across the wasm boundary (from the layout table)', (
 function designValue(f: LayoutField, values: number[]): unknown {
   if (f.length === 1) return values[0];
   if (isTensor(f)) return [values.slice(0, 3), values.slice(3, 6), values.slice(6, 9)];
+  if (f.check === 'panels') {
+    return Array.from({ length: f.length / 6 }, (_, i) => values.slice(6 * i, 6 * i + 6));
+  }
   return values;
 }
 
@@ -219,9 +223,9 @@ describe('the same invalid values refused from both languages, in the same words
         // The key path (the validator may name one component of it) and the range text.
         expect(inCore, label).toMatch(new RegExp(`^${quote(f.key)}: .*, ${quote(range)}$`));
         expect(inFile.message, label).toMatch(
-          new RegExp(`^${quote(f.key)}(\\[\\d\\])*: .*, ${quote(range)}$`),
+          new RegExp(`^${quote(f.key)}(\\[\\d+\\])*: .*, ${quote(range)}$`),
         );
-        expect(inFile.path, label).toMatch(new RegExp(`^${quote(f.key)}(\\[\\d\\])*$`));
+        expect(inFile.path, label).toMatch(new RegExp(`^${quote(f.key)}(\\[\\d+\\])*$`));
         expect(inEntry.message, label).toBe(
           `edit.set["${f.key}"]${inFile.message.slice(f.key.length)}`,
         );

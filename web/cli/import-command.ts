@@ -12,7 +12,7 @@ import { writeOutput } from './io.js';
 
 const USAGE =
   'usage: hedgehog import MESH [--scale S] [--up y|z (default y)] [--material auto|thin|solid] ' +
-  '[--density D] [-o design.json]';
+  '[--density D] [--surface-panels] [-o design.json]';
 
 function numberOption(value: string | undefined, name: string): number | undefined {
   if (value === undefined) return undefined;
@@ -33,7 +33,11 @@ function readMesh(path: string): Uint8Array {
 }
 
 export async function importCommand(core: HedgehogCore, argv: string[]): Promise<void> {
-  const args = parseArgs(argv, ['--scale', '--up', '--material', '--density', '-o']);
+  const args = parseArgs(
+    argv,
+    ['--scale', '--up', '--material', '--density', '-o'],
+    ['--surface-panels'],
+  );
   const [path] = args.positionals;
   if (!path) throw new UsageError(USAGE);
   const up = stringOption(args, '--up');
@@ -47,6 +51,7 @@ export async function importCommand(core: HedgehogCore, argv: string[]): Promise
     scale: numberOption(stringOption(args, '--scale'), '--scale'),
     upAxis: up as ImportOptions['upAxis'],
     material: material as ImportOptions['material'],
+    surfacePanels: args.options.get('--surface-panels') === true,
     // One density flag: areal (kg/m²) for a thin shell, volume (kg/m³) for a solid.
     arealDensity: density,
     density,

@@ -242,6 +242,51 @@ export class HedgehogCore {
     return [c[0], c[1], c[2]];
   }
 
+  /**
+   * The default c_R of a design (m³, per body axis): the strip integral with the finite-span
+   * factor of the planform's aspect ratio and the thickness factor (presets/rotational_lift.h).
+   */
+  bodyRotationalLift(mesh: TriangleMesh, kind: 'thin' | 'solid'): [number, number, number] {
+    const [c] = this.run(
+      [{ data: mesh.vertices }, { data: mesh.triangles, int: true }],
+      [3],
+      ([v, t], [o]) =>
+        this.wasm._hh_body_rotational_lift(
+          v,
+          mesh.vertices.length / 3,
+          t,
+          mesh.triangles.length / 3,
+          kind === 'thin' ? 1 : 0,
+          o,
+        ),
+    );
+    return [c[0], c[1], c[2]];
+  }
+
+  /**
+   * The surface panels of the rotation coupling (presets/surface_panels.h): at most 16 rows
+   * [x, y, z, a·n_x, a·n_y, a·n_z] of a mesh centred on its centre of mass; a solid's are
+   * outward and felt on their windward side only.
+   */
+  surfacePanels(mesh: TriangleMesh, kind: 'thin' | 'solid'): number[][] {
+    const [rows, count] = this.run(
+      [{ data: mesh.vertices }, { data: mesh.triangles, int: true }],
+      [96, 1],
+      ([v, t], [o, n]) =>
+        this.wasm._hh_surface_panels(
+          v,
+          mesh.vertices.length / 3,
+          t,
+          mesh.triangles.length / 3,
+          kind === 'solid' ? 1 : 0,
+          o,
+          n,
+        ),
+      [false, true],
+    );
+    return Array.from({ length: count[0] }, (_, i) => Array.from(rows.subarray(6 * i, 6 * i + 6)));
+  }
+
   massProperties(mesh: TriangleMesh, kind: 'thin' | 'solid', density: number): MassProperties {
     const [mass, com, inertia] = this.run(
       [{ data: mesh.vertices }, { data: mesh.triangles, int: true }],

@@ -86,6 +86,23 @@ export interface HedgehogWasm {
     nTris: number,
     cOut: Ptr,
   ): number;
+  _hh_body_rotational_lift(
+    vertices: Ptr,
+    nVertices: number,
+    triangles: Ptr,
+    nTris: number,
+    thin: number,
+    cOut: Ptr,
+  ): number;
+  _hh_surface_panels(
+    vertices: Ptr,
+    nVertices: number,
+    triangles: Ptr,
+    nTris: number,
+    closed: number,
+    rowsOut: Ptr,
+    countOut: Ptr,
+  ): number;
   _hh_sample_mesh_fields(
     vertices: Ptr,
     nVertices: number,

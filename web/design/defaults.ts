@@ -20,6 +20,7 @@ export type DesignDefaults = Pick<
 /** A simulation field's default in the design's shape (a number, a vector, 3 rows of 3). */
 export function layoutDefault(f: LayoutField): LayoutValue {
   if (isTensor(f)) return [0, 1, 2].map((r) => f.defaults.slice(3 * r, 3 * r + 3));
+  if (f.check === 'panels') return []; // no panels: the rotation coupling is off
   return f.length === 1 ? f.defaults[0] : [...f.defaults];
 }
 
@@ -51,7 +52,7 @@ function buildDefaults(): DesignDefaults {
     samples: 500,
     lambda: 1,
     body: { mesh: null, addedMass: { translational: zero3(), rotational: zero3() }, meshScale: 1 },
-    air: { gust: {} },
+    air: { gust: {}, surface: {} },
     initial: {},
     sim: {},
     fit: { prior: 'paper' },
@@ -72,6 +73,7 @@ function buildDefaults(): DesignDefaults {
     rotationalDrag: air.rotationalDrag,
     rotationalLift: air.rotationalLift,
     gust: air.gust,
+    surface: air.surface,
   };
   defaults.sim = {
     duration: sim.duration,

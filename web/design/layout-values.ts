@@ -57,6 +57,7 @@ function shownVector(v: readonly number[]): string {
  */
 export function readLayoutValue(f: LayoutField, value: unknown, path: string): LayoutValue {
   if (isTensor(f)) return readTensor(f, value, path);
+  if (f.check === 'panels') return readPanels(f, value, path);
   if (f.length === 1) {
     const x = fieldNumber(f, value, path);
     if (f.check === 'integer' && !Number.isInteger(x)) {
@@ -92,6 +93,20 @@ export function readLayoutValue(f: LayoutField, value: unknown, path: string): L
     default:
       fail(path, `field check ${f.check} of length ${f.length} is not readable`);
   }
+}
+
+/** Rows of 6 numbers (a panel's position and area vector), at most length / 6 of them. */
+function readPanels(f: LayoutField, value: unknown, path: string): number[][] {
+  const rows = readArray(value, path);
+  const most = f.length / 6;
+  if (rows.length > most) fail(path, `${rows.length} panels, at most ${most}`);
+  return rows.map((row, i) => {
+    const v = fieldNumbers(f, row, indexPath(path, i), 6);
+    v.forEach((x, j) => {
+      if (!inRange(x, f)) outOfRange(indexPath(indexPath(path, i), j), numberText(x), f);
+    });
+    return v;
+  });
 }
 
 /** A symmetric 3×3 tensor whose principal values the table bounds. */
@@ -141,6 +156,10 @@ export function putValueAt(design: object, key: string, value: unknown): void {
 /** A field's numbers in the block's order (tensors row by row). */
 export function flatValue(f: LayoutField, value: LayoutValue): number[] {
   if (typeof value === 'number') return [value];
+  if (f.check === 'panels') {
+    const flat = (value as number[][]).flat();
+    return flat.concat(new Array<number>(f.length - flat.length).fill(0));
+  }
   return isTensor(f) ? (value as number[][]).flat() : [...(value as number[])];
 }
 

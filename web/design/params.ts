@@ -212,7 +212,7 @@ export function packParams(state: ParamState): Float64Array {
 export function paramSections(state: ParamState): Record<string, unknown> {
   const out: Record<string, unknown> = {
     body: { addedMass: {} },
-    air: { gust: {} },
+    air: { gust: {}, surface: {} },
     initial: {},
     sim: {},
     fit: {},

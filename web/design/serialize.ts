@@ -25,7 +25,7 @@ const DESIGN_KEYS: Order = [
 ];
 const SECTION_KEYS: Readonly<Record<string, Order>> = {
   body: ['mass', 'inertia', 'mesh', 'meshScale', 'addedMass'],
-  air: ['density', 'wind', 'rotationalDrag', 'rotationalLift', 'gust'],
+  air: ['density', 'wind', 'rotationalDrag', 'rotationalLift', 'gust', 'surface'],
   initial: ['position', 'orientation', 'velocity', 'angularVelocity'],
   sim: ['duration', 'dt', 'fps', 'ground', 'start'],
   fit: ['prior'],
@@ -37,6 +37,7 @@ const SECTION_KEYS: Readonly<Record<string, Order>> = {
 const SUBSECTION_KEYS: readonly [string, string, Order][] = [
   ['body', 'addedMass', ['translational', 'rotational']],
   ['air', 'gust', ['seed', 'intensity', 'band']],
+  ['air', 'surface', ['panels', 'oneSided']],
 ];
 const EDIT_KEYS: Order = [
   'field',

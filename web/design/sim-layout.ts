@@ -23,7 +23,12 @@ export type FieldCheck =
   /** An integer in [min, max]. */
   | 'integer'
   /** Two numbers, 0 < lo < hi ≤ max (a frequency band). */
-  | 'band';
+  | 'band'
+  /**
+   * Up to length / 6 rows of 6 numbers (a surface panel: position and area vector), each in
+   * [min, max]; the block holds them padded with zero rows.
+   */
+  | 'panels';
 
 export interface LayoutField {
   /** The design's dotted key path (formats.md). */
@@ -81,6 +86,8 @@ export const SIM_FIELDS: readonly LayoutField[] = Object.freeze([
   field('air.gust.intensity', 'GUST_INTENSITY', 2, 'vector', [0, 50], 'm/s', zeros(2)),
   field('air.gust.band', 'GUST_BAND', 2, 'band', [0, 50], 'Hz', [0.05, 2]),
   field('sim.start', 'START', 1, 'scalar', [0, 1e6], 's', [0]),
+  field('air.surface.panels', 'SURFACE_PANELS', 96, 'panels', [-1e3, 1e3], 'm, m^2', zeros(96)),
+  field('air.surface.oneSided', 'SURFACE_ONE_SIDED', 1, 'integer', [0, 1], '', [0]),
 ]);
 
 /** Offset of each field in the block, by key path. */
@@ -201,6 +208,7 @@ export function renderCHeader(): string {
     'psd',
     'integer',
     'band',
+    'panels',
   ];
   checks.forEach((c, i) => lines.push(`  HH_CHECK_${c.toUpperCase()} = ${i},`));
   lines.push('};', '');

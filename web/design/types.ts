@@ -108,6 +108,15 @@ export interface Air extends UnknownKeys {
   rotationalLift: Vec3;
   /** Gusts on top of the mean wind (intensity 0: steady). */
   gust: Gust;
+  /** The surface panels of the rotation coupling (none: off; docs/physics.md). */
+  surface: Surface;
+}
+
+export interface Surface extends UnknownKeys {
+  /** At most 16 rows [x, y, z, a·n_x, a·n_y, a·n_z]: body-frame position (m), area vector (m²). */
+  panels: number[][];
+  /** 1: a closed solid's panels, felt on their windward side only; 0: a thin shell's. */
+  oneSided: number;
 }
 
 export interface InitialState extends UnknownKeys {

@@ -38,6 +38,7 @@ import type {
   FitPrior,
   FitSettings,
   Gust,
+  Surface,
   HistoryEntry,
   InitialState,
   Origin,
@@ -132,6 +133,8 @@ export const PRESET_DEFAULT_KEYS: readonly string[] = Object.freeze([
   'body.addedMass.translational',
   'body.addedMass.rotational',
   'air.rotationalLift',
+  'air.surface.panels',
+  'air.surface.oneSided',
 ]);
 
 /**
@@ -233,12 +236,14 @@ function readBody(value: unknown): Body {
 function readAir(value: unknown): Air {
   const [source, get] = readSection(value, 'air');
   const gust = readLayoutSection<Gust>(get('gust'), 'air.gust', ['seed', 'intensity', 'band']);
+  const surface = readLayoutSection<Surface>(get('surface'), 'air.surface', ['panels', 'oneSided']);
   const air: Air = {
     density: readSimKey(get, 'air.density'),
     wind: readSimKey(get, 'air.wind'),
     rotationalDrag: readSimKey(get, 'air.rotationalDrag'),
     rotationalLift: readSimKey(get, 'air.rotationalLift'),
     gust,
+    surface,
   };
   copyUnknownKeys(source, new Set(Object.keys(air)), air, 'air', 2);
   return air;

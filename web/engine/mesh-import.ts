@@ -63,6 +63,8 @@ export interface ImportOptions {
   upAxis?: 'y' | 'z';
   /** auto: a closed mesh is a solid, any other a thin shell. */
   material?: 'auto' | 'thin' | 'solid';
+  /** The surface panels of the rotation coupling (off by default; docs/physics.md). */
+  surfacePanels?: boolean;
   /** kg/m², for a thin shell. */
   arealDensity?: number;
   /** kg/m³, for a solid. */
@@ -342,10 +344,15 @@ export function importDesign(
     title: stem,
     mesh: read.fileName,
     material: solid ? { kind: 'solid', density } : { kind: 'thin', arealDensity },
+    // Every estimate as it is (no per-shape factor): the added mass of the equivalent
+    // ellipsoid, c_R of the finite body (thin or solid: a thick body's factor makes it small)
+    // and c_rot (presetDesign; docs/physics.md). The surface panels of the rotation coupling
+    // only where asked for (options.surfacePanels): quasi-steady per panel, they damp a
+    // tumbling card to a standstill (docs/physics.md, "The surface panels: measured").
     rotationalDragScale: 1,
-    // The strip estimate of c_R for a thin shell, none for a solid (model.md); the added mass
-    // comes from the equivalent ellipsoid either way (presetDesign).
-    rotationalLiftScale: solid ? 0 : 1,
+    rotationalLiftScale: 1,
+    rotationalLiftModel: 'finite',
+    surfaceScale: options.surfacePanels ? 1 : 0,
     smoothing: null,
     initial: {
       position: [0, Math.max(2, 3 * size), 0],

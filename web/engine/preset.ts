@@ -20,11 +20,18 @@ export interface PresetSpec {
   /** Multiplies the mesh's c_rot: one factor for all axes, or [sx, sy, sz] per body axis. */
   rotationalDragScale?: number | Vec3;
   /**
-   * Multiplies the mesh's strip estimate of c_R (core.rotationalLift): one factor or per body
-   * axis. Default 1 for thin shapes, 0 for solids (model.md: "Solids: 0 unless the preset
-   * says otherwise").
+   * Multiplies the mesh's estimate of c_R: one factor or per body axis. Default 1 for thin
+   * shapes and for the finite body's estimate, 0 for a solid's strip estimate.
    */
   rotationalLiftScale?: number | Vec3;
+  /**
+   * Which estimate of c_R: "strip" (the 2-D strip integral, core.rotationalLift; the preset
+   * files' factors were measured on it, the default) or "finite" (with the finite-span and
+   * thickness factors, core.bodyRotationalLift; imported meshes).
+   */
+  rotationalLiftModel?: 'strip' | 'finite';
+  /** Multiplies the areas of the surface panels of the rotation coupling; 0 (default): none. */
+  surfaceScale?: number;
   smoothing?: { strength: number; passes: number } | null;
   /** Bluff solids: both sampled loads scaled to this mean drag coefficient (bluff-body.ts). */
   bluffBody?: { dragCoefficient: number } | null;
@@ -46,8 +53,9 @@ export interface PresetSpec {
  * hash that names a precomputed design's inputs (preset-library.ts), so that a design built by
  * older code is ignored: change it whenever presetDesign's results change.
  * 2: added mass and rotational lift from the mesh, rotationalLiftScale.
+ * 3: the finite-span rotational lift, for solids too; the surface panels.
  */
-export const PRESET_CODE_VERSION = 2;
+export const PRESET_CODE_VERSION = 3;
 
 function perAxis(given: number | Vec3): Vec3 {
   return typeof given === 'number' ? [given, given, given] : given;
@@ -130,8 +138,15 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
   // The air's density the design will have (a preset may set it): both estimates scale with it.
   const airDensity = spec.air?.density ?? DEFAULTS.air.density;
   const addedMass = core.addedMass(body.mesh, kind, airDensity);
-  const liftScale = perAxis(spec.rotationalLiftScale ?? (kind === 'thin' ? 1 : 0));
-  const lift = core.rotationalLift(body.mesh).map((c, i) => c * liftScale[i]) as Vec3;
+  const finite = spec.rotationalLiftModel === 'finite';
+  const liftScale = perAxis(spec.rotationalLiftScale ?? (finite || kind === 'thin' ? 1 : 0));
+  const estimate = finite
+    ? core.bodyRotationalLift(body.mesh, kind)
+    : core.rotationalLift(body.mesh);
+  const lift = estimate.map((c, i) => c * liftScale[i]) as Vec3;
+  const surfaceScale = spec.surfaceScale ?? 0;
+  const panels = surfaceScale > 0 ? core.surfacePanels(body.mesh, kind) : [];
+  for (const row of panels) for (let i = 3; i < 6; i++) row[i] *= surfaceScale;
   // Through the validator: the preset file's numbers are checked and normalised (a unit
   // quaternion), so the design reads back exactly as it is written.
   return parseDesign({
@@ -153,6 +168,7 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
       wind: [...DEFAULTS.air.wind] as Vec3,
       rotationalDrag: sampled.rotationalDrag.map((c, i) => c * scale[i]) as Vec3,
       rotationalLift: lift,
+      surface: { panels, oneSided: kind === 'solid' ? 1 : 0 },
       ...structuredClone(spec.air ?? {}),
     },
     gravity: [...DEFAULTS.gravity] as Vec3,

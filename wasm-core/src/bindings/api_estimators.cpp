@@ -7,6 +7,8 @@
 #include "bindings/param_checks.h"
 #include "presets/added_mass.h"
 #include "presets/rotational_lift.h"
+#include "presets/surface_panels.h"
+#include "sim/surface_loads.h"
 
 using namespace hedgehog;
 
@@ -47,6 +49,30 @@ int hh_rotational_lift(const double* vertices, int n_vertices, const int* triang
       mesh_rotational_lift(mesh_args(vertices, n_vertices, triangles, n_tris), c);
   if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
   for (int i = 0; i < 3; ++i) c_out[i] = c[i];
+  return HH_OK;
+}
+
+int hh_body_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
+                          int n_tris, int thin, double* c_out) {
+  if (!c_out) return fail(HH_BAD_ARGUMENT, "null output array");
+  Eigen::Vector3d c;
+  const std::string error = mesh_body_rotational_lift(
+      mesh_args(vertices, n_vertices, triangles, n_tris), thin != 0, c);
+  if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
+  for (int i = 0; i < 3; ++i) c_out[i] = c[i];
+  return HH_OK;
+}
+
+int hh_surface_panels(const double* vertices, int n_vertices, const int* triangles, int n_tris,
+                      int closed, double* rows_out, int* count_out) {
+  if (!rows_out || !count_out) return fail(HH_BAD_ARGUMENT, "null output array");
+  double rows[6 * kMaxSurfacePanels] = {};
+  int count = 0;
+  const std::string error = mesh_surface_panels(
+      mesh_args(vertices, n_vertices, triangles, n_tris), closed != 0, rows, count);
+  if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
+  for (int i = 0; i < 6 * count; ++i) rows_out[i] = rows[i];
+  *count_out = count;
   return HH_OK;
 }
 

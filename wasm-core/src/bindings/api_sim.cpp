@@ -66,6 +66,7 @@ int read_params(const double* p, BodyParams& body, State& y, RunSettings& run) {
   gust.f_hi = p[HH_P_GUST_BAND + 1];
   gust.start = p[HH_P_START];
   body.gust = GustField(body.wind, gust);
+  body.surface.set(p + HH_P_SURFACE_PANELS, kMaxSurfacePanels, p[HH_P_SURFACE_ONE_SIDED] != 0);
   prepare_body(body);
 
   y.x = vec3_at(p, HH_P_POSITION);

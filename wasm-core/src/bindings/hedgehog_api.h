@@ -119,6 +119,16 @@ int hh_added_mass(const double* vertices, int n_vertices, const int* triangles, 
 // plane of the two largest principal extents). Centred on its centre of mass as above.
 int hh_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
                        int n_tris, double* c_out);
+// The design's default c_R (3, m^3): the strip integrals above with the finite-span factor
+// of the planform's aspect ratio and the thickness factor (presets/rotational_lift.h).
+// thin != 0: a thin shell (principal axes of area), else a solid (of volume).
+int hh_body_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
+                          int n_tris, int thin, double* c_out);
+// The surface panels of the rotation coupling (presets/surface_panels.h, sim/surface_loads.h):
+// at most 16 rows [x, y, z, a n_x, a n_y, a n_z] into rows_out (room for 96 doubles), their
+// number into count_out. closed != 0: a solid's outward panels (felt on the windward side).
+int hh_surface_panels(const double* vertices, int n_vertices, const int* triangles, int n_tris,
+                      int closed, double* rows_out, int* count_out);
 
 #ifdef __cplusplus
 }

@@ -90,6 +90,7 @@ int check_sim_field(const hh_param_field& f, const double* all) {
   switch (f.check) {
     case HH_CHECK_SCALAR:
     case HH_CHECK_VECTOR:
+    case HH_CHECK_PANELS:
       for (int i = 0; i < n; ++i)
         if (!above_min(f, p[i]) || p[i] > f.max)
           return refuse(f, values_text(p, n) + " is out of range");

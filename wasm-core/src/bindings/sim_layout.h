@@ -25,7 +25,9 @@ enum hh_sim_param {
   HH_P_GUST_INTENSITY = 59,
   HH_P_GUST_BAND = 61,
   HH_P_START = 63,
-  HH_SIM_PARAMS = 64
+  HH_P_SURFACE_PANELS = 64,
+  HH_P_SURFACE_ONE_SIDED = 160,
+  HH_SIM_PARAMS = 161
 };
 
 enum hh_param_check {
@@ -37,6 +39,7 @@ enum hh_param_check {
   HH_CHECK_PSD = 5,
   HH_CHECK_INTEGER = 6,
   HH_CHECK_BAND = 7,
+  HH_CHECK_PANELS = 8,
 };
 
 #ifdef __cplusplus
@@ -51,7 +54,7 @@ struct hh_param_field {
   const char* unit;
 };
 
-constexpr int HH_SIM_FIELD_COUNT = 21;
+constexpr int HH_SIM_FIELD_COUNT = 23;
 constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"body.mass", HH_P_MASS, 1, HH_CHECK_SCALAR, 1e-7, 1000.0, 1, "kg"},
     {"body.inertia", HH_P_INERTIA, 9, HH_CHECK_SPD, 1e-18, 1000.0, 1, "kg m^2"},
@@ -74,6 +77,8 @@ constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"air.gust.intensity", HH_P_GUST_INTENSITY, 2, HH_CHECK_VECTOR, 0.0, 50.0, 1, "m/s"},
     {"air.gust.band", HH_P_GUST_BAND, 2, HH_CHECK_BAND, 0.0, 50.0, 1, "Hz"},
     {"sim.start", HH_P_START, 1, HH_CHECK_SCALAR, 0.0, 1000000.0, 1, "s"},
+    {"air.surface.panels", HH_P_SURFACE_PANELS, 96, HH_CHECK_PANELS, -1000.0, 1000.0, 1, "m, m^2"},
+    {"air.surface.oneSided", HH_P_SURFACE_ONE_SIDED, 1, HH_CHECK_INTEGER, 0.0, 1.0, 1, ""},
 };
 
 constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
@@ -98,5 +103,7 @@ constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
     0.0, 0.0,  // air.gust.intensity
     0.05, 2.0,  // air.gust.band
     0.0,  // sim.start
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,  // air.surface.panels
+    0.0,  // air.surface.oneSided
 };
 #endif

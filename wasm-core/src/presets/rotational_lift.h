@@ -37,4 +37,20 @@ constexpr int kLiftStrips = 1024;
 std::string mesh_rotational_lift(const MeshView& mesh, Eigen::Vector3d& c,
                                  int strips = kLiftStrips);
 
+// The lift of a finite wing: the lifting-line slope of Helmbold (1942), as a fraction of the
+// 2-D one, for the aspect ratio AR = b^2 / S (-> 1 as AR -> infinity; 0.29 for a disk):
+//   kappa(AR) = AR / (2 + sqrt(AR^2 + 4)).
+double finite_span_factor(double aspect_ratio);
+// The share of a plate's circulation a thick body keeps: 1 - h / c, 0 from h >= c (a body
+// as thick as its chord, a ball or a cube or a deep cup, sheds no bound vortex of rotation).
+double thickness_factor(double thickness, double chord);
+
+// The default c_R of a design (docs/physics.md, "Rotational lift of a finite body"): the
+// strip integral about each of the two largest principal axes i, times kappa(b_i^2 / S_i)
+// with b_i the extent along axis i and S_i = integral l_i ds the planform's area, times
+// thickness_factor(h, S_i / b_i) with h the extent across the plane (thin: the depth of
+// a curved shell). thin: the principal axes of area (else of volume) as in added_mass.h.
+std::string mesh_body_rotational_lift(const MeshView& mesh, bool thin, Eigen::Vector3d& c,
+                                    int strips = kLiftStrips);
+
 }  // namespace hedgehog

@@ -30,6 +30,8 @@ Loads aerodynamic_loads(const BodyParams& body, double t, const State& y, const 
   }
   if (!body.rotational_lift.isZero(0))  // f_R = 1/2 rho (c_R o omega) x V, V = -u_b
     out.force_body -= (0.5 * body.density) * body.rotational_lift.cwiseProduct(y.w).cross(ub);
+  if (body.surface.on())
+    add_surface_coupling(body.surface, body.density, ub, y.w, out.force_body, out.torque);
   if (world_force) out.force = r * out.force_body;
   const double spin = y.w.norm();
   out.torque -= (0.5 * body.density * spin) * body.rotational_drag.cwiseProduct(y.w);

@@ -8,6 +8,8 @@
 //     velocity relative to the air), added to f_b (only where c_R != 0, so that c_R = 0 is
 //     today's model bit for bit);  f = R(q) (f_b + f_R) (world)
 //   rotational drag, body axis i: tau_rot,i = -1/2 rho |omega| c_rot,i omega_i
+//   the rotation coupling of the surface panels (surface_loads.h), added to f_b and tau_b
+//     (only where the body has panels)
 // The torque returned (and written to the trajectory) is the whole aerodynamic torque
 // tau_b + tau_rot, body frame. The direction returned where s < 1e-9 is the one the air
 // takes once a body at rest starts to fall, R(q)^T (-g / |g|), or 0 without gravity.

@@ -10,6 +10,7 @@
 
 #include "sim/gust.h"
 #include "sim/quaternion.h"
+#include "sim/surface_loads.h"
 
 namespace hedgehog {
 
@@ -25,6 +26,7 @@ struct BodyParams {
   Mat3 added_inertia = Mat3::Zero();    // B, rotational added mass, body frame, kg m^2
   Vec3 rotational_lift = Vec3::Zero();  // c_R per body axis, m^3
   GustField gust;                       // the wind w(t, x) about the mean `wind`
+  SurfacePanels surface;                // the rotation coupling's panels (none: off)
 
   // Formed by prepare_body (the defaults match the defaults above):
   bool kirchhoff = false;                     // A != 0: the added-mass translational equation
