@@ -96,6 +96,7 @@ describe('parseDesign fills missing keys with their defaults', () => {
       wind: [0, 0, 0],
       rotationalDrag: [0, 0, 0],
       rotationalLift: [0, 0, 0],
+      rotationalLiftArm: [0, 0, 0],
       gust: { seed: 0, intensity: [0, 0], band: [0.05, 2] },
       surface: { panels: [], oneSided: 0 },
     });

@@ -134,7 +134,7 @@ describe('imported meshes', () => {
     }
     const obj = new TextEncoder().encode([...vertices, ...faces].join('\n') + '\n');
     const thin = importMeshFile(core, 'plate.obj', obj);
-    expect(thin.design.air.rotationalLift).toEqual(core.bodyRotationalLift(thin.mesh, 'thin'));
+    expect(thin.design.air.rotationalLift).toEqual(core.bodyRotationalLift(thin.mesh, 'thin').lift);
     // An 8 x 4 cm rectangle, normal y: the strip c_R = pi (0.08 * 0.04^2, 0, 0.04 * 0.08^2) m^3
     // times Helmbold's kappa(AR) = AR / (2 + sqrt(AR^2 + 4)) with AR = span^2 / area: 2 about
     // x, 1/2 about z (docs/physics.md).
@@ -146,10 +146,18 @@ describe('imported meshes', () => {
     expect(Math.abs(cx / (sx * kappa(2)) - 1)).toBeLessThan(1e-6);
     expect(Math.abs(cz / (sz * kappa(0.5)) - 1)).toBeLessThan(1e-6);
     expect(cy).toBe(0);
-    // The panels of the rotation coupling only where asked for.
-    expect(thin.design.air.surface.panels).toEqual([]);
-    const panelled = importMeshFile(core, 'plate.obj', obj, { surfacePanels: true });
-    expect(panelled.design.air.surface.panels).toHaveLength(16);
+    // The lift's aerodynamic centre a quarter of the mean chord up: 4 cm across x, 8 cm across z.
+    const [kx, ky, kz] = thin.design.air.rotationalLiftArm;
+    expect(Math.abs(kx / 0.01 - 1)).toBeLessThan(1e-3);
+    expect(Math.abs(kz / 0.02 - 1)).toBeLessThan(1e-3);
+    expect(ky).toBe(0);
+    // The 16 panels of the rotation coupling holding the plate's area, unless refused.
+    const panels = thin.design.air.surface.panels;
+    expect(panels).toHaveLength(16);
+    const area = panels.reduce((s, row) => s + Math.hypot(row[3], row[4], row[5]), 0);
+    expect(Math.abs(area / (0.08 * 0.04) - 1)).toBeLessThan(1e-12);
+    const bare = importMeshFile(core, 'plate.obj', obj, { surfacePanels: false });
+    expect(bare.design.air.surface.panels).toEqual([]);
     expect(thin.design.body.addedMass).toEqual(
       core.addedMass(thin.mesh, 'thin', thin.design.air.density),
     );

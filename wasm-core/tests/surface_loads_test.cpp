@@ -8,6 +8,7 @@
 
 #include "presets/rotational_lift.h"
 #include "presets/surface_panels.h"
+#include "sim/loads.h"
 #include "sim/surface_loads.h"
 #include "test_meshes.h"
 
@@ -39,18 +40,15 @@ SurfacePanels panels_of(const Mesh& m, bool closed = false) {
   return p;
 }
 
-// The plate law on one panel, written out with the angle of attack (model.md's face force).
-Vec3 face_law(const Vec3& u, const Vec3& n, double area, double rho) {
+// The windward stagnation pressure on one panel, written out with the angle of attack: the
+// air of speed s meets the face at sin(alpha) = |d.n| and pushes it along the stream's side
+// of n with the pressure 1/2 rho (s sin alpha)^2.
+Vec3 stagnation(const Vec3& u, const Vec3& n, double area, double rho) {
   const double s = u.norm();
   if (s < 1e-12) return Vec3::Zero();
-  const Vec3 d = u / s;
-  const double sin_a = std::abs(d.dot(n)), cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
-  const double cd = 1.4 - std::cos(2 * std::asin(sin_a)), cl = 1.2 * std::sin(2 * std::asin(sin_a));
-  const double cn = cd * sin_a + cl * cos_a, ca = cd * cos_a - cl * sin_a;
-  const Vec3 perp = d - d.dot(n) * n;
-  const Vec3 t = perp.norm() > 1e-12 ? Vec3(perp.normalized()) : Vec3::Zero();
-  const double sign = d.dot(n) > 0 ? 1 : (d.dot(n) < 0 ? -1 : 0);
-  return 0.5 * rho * s * s * area * (cn * sign * n + ca * t);
+  const double sin_a = std::abs(u.dot(n)) / s;
+  const double side = u.dot(n) > 0 ? 1 : -1;
+  return 0.5 * rho * area * (s * sin_a) * (s * sin_a) * side * n;
 }
 }  // namespace
 
@@ -81,14 +79,14 @@ TEST_CASE("surface coupling: zero without rotation and in still air, the decompo
   add_surface_coupling(p, rho, Vec3::Zero(), Vec3(3, -1, 2), f, t);
   CHECK(f.norm() == 0);
   CHECK(t.norm() == 0);
-  // Against the face law with angles: sum F(u - w x r) - F(u) - F(-w x r).
+  // Against the stagnation law with angles: sum F(u - w x r) - F(u) - F(-w x r).
   const Vec3 u(0.3, 0.9, -0.1), w(4, 1.5, -7);
   Vec3 want_f = Vec3::Zero(), want_t = Vec3::Zero();
   for (int k = 0; k < p.count; ++k) {
     const Vec3 r(p.rx[k], p.ry[k], p.rz[k]), n(p.nx[k], p.ny[k], p.nz[k]);
     const Vec3 moving = w.cross(r);
-    const Vec3 df = face_law(u - moving, n, p.area[k], rho) - face_law(u, n, p.area[k], rho) -
-                    face_law(-moving, n, p.area[k], rho);
+    const Vec3 df = stagnation(u - moving, n, p.area[k], rho) - stagnation(u, n, p.area[k], rho) -
+                    stagnation(-moving, n, p.area[k], rho);
     want_f += df;
     want_t += r.cross(df);
   }
@@ -98,19 +96,24 @@ TEST_CASE("surface coupling: zero without rotation and in still air, the decompo
   CHECK(t.norm() > 0);
 }
 
-TEST_CASE("surface coupling: a plate falling broadside that pitches is damped, ~V omega int r^2") {
+TEST_CASE("surface coupling: a plate falling broadside that pitches is damped, rho V omega int r^2") {
   const double lx = 0.06, lz = 0.02, rho = 1.225, V = 1.0, omega = 0.5;
   const SurfacePanels p = panels_of(plate(lx, lz, 12));
   Vec3 f = Vec3::Zero(), t = Vec3::Zero();
   // Falling along -y: the air streams along +y. Pitching about z.
   add_surface_coupling(p, rho, Vec3(0, V, 0), Vec3(0, 0, omega), f, t);
   CHECK(t[2] * omega < 0);  // the torque opposes the rotation
-  // Small omega r / V: the linear coupling 1/2 rho 4.8 V omega int x^2 da (the panels keep
-  // 15/16 of int x^2 da), less the still-air part the coupling leaves to c_rot.
+  // The windward pressure 1/2 rho (V + omega x)^2 less its parts at omega = 0 and V = 0 is
+  // rho V omega x (plus omega^2 x^2 on the retreating half, small at omega x / V = 0.015):
+  // the torque -rho V omega int x^2 da over the panels.
   double second = 0;
   for (int k = 0; k < p.count; ++k) second += p.area[k] * p.rx[k] * p.rx[k];
-  const double linear = 0.5 * rho * 4.8 * V * omega * second;
-  CHECK(std::abs(-t[2] / linear - 1) < 0.05);
+  CHECK(std::abs(-t[2] / (rho * V * omega * second) - 1) < 0.02);
+  // About pi/16 rho V c^3 omega per unit span, Theodorsen's non-circulatory pitch damping of
+  // a plate pivoted at mid-chord (the panels keep ~15/16 of int x^2 da = l c^3 / 12).
+  const double theodorsen = M_PI / 16 * rho * V * omega * lx * lx * lx * lz;
+  CHECK(-t[2] / theodorsen > 0.35);
+  CHECK(-t[2] / theodorsen < 0.45);
 }
 
 TEST_CASE("rotational lift of a finite body: Helmbold's factor, thickness factor") {
@@ -125,10 +128,49 @@ TEST_CASE("rotational lift of a finite body: Helmbold's factor, thickness factor
   // A rectangle L x W (x, z) has about x: strip pi L W^2, span L, S = L W: AR = L / W.
   const double L = 0.12, W = 0.02;
   const Mesh m = plate(L, W, 12);
-  Eigen::Vector3d strip, finite;
+  Eigen::Vector3d strip, finite, arm;
   REQUIRE(mesh_rotational_lift(m.view(), strip) == "");
-  REQUIRE(mesh_body_rotational_lift(m.view(), true, finite) == "");
+  REQUIRE(mesh_body_rotational_lift(m.view(), true, finite, arm) == "");
+  // The aerodynamic centres: a quarter of the chord across each axis.
+  CHECK(std::abs(arm[0] - W / 4) < 1e-9);
+  CHECK(std::abs(arm[2] - L / 4) < 1e-9);
+  CHECK(arm[1] == 0);
   CHECK(std::abs(finite[0] / strip[0] - finite_span_factor(L / W)) < 1e-6);
   CHECK(std::abs(finite[2] / strip[2] - finite_span_factor(W / L)) < 1e-6);
   CHECK(finite[1] == 0);
+}
+
+namespace {
+// Fields that are zero everywhere: only the terms beyond them act.
+class NoFields : public CoefficientFields {
+ public:
+  void eval(const Vec3&, double c[6]) override {
+    for (int i = 0; i < 6; ++i) c[i] = 0;
+  }
+};
+}  // namespace
+
+TEST_CASE("rotational lift at its aerodynamic centre: drives a tumbling plate, none broadside") {
+  // A 2 x 12 cm strip, normal y, tumbling about its long axis z, the air along the chord x.
+  BodyParams body;
+  body.inertia = Mat3(Vec3(1.2e-6, 1.22e-6, 2e-8).asDiagonal());  // normal y: largest moment
+  body.rotational_lift = Vec3(0, 0, 1e-4);
+  body.rotational_lift_arm = Vec3(0, 0, 0.005);
+  prepare_body(body);
+  NoFields fields;
+  State y;
+  y.w = Vec3(0, 0, 20);
+  for (double sign : {1.0, -1.0}) {
+    y.v = Vec3(sign * -1.0, 0, 0);  // moving along -x: the air streams along +x (or the reverse)
+    const Loads edge_on = aerodynamic_loads(body, 0, y, Mat3::Identity(), fields);
+    CHECK(edge_on.torque[2] * y.w[2] > 0);  // along the rotation: the drive of autorotation
+    // 1/2 rho c_R omega k s along z: the lift at a quarter chord, edge-on.
+    CHECK(std::abs(edge_on.torque[2] - 0.5 * 1.225 * 1e-4 * 20 * 0.005 * 1.0) < 1e-12);
+  }
+  y.v = Vec3(0, -1.0, 0);  // broadside: the centre of pressure at the centre
+  CHECK(std::abs(aerodynamic_loads(body, 0, y, Mat3::Identity(), fields).torque[2]) < 1e-15);
+  body.rotational_lift_arm = Vec3::Zero();  // k = 0: the centred lift, no torque
+  prepare_body(body);
+  y.v = Vec3(-1.0, 0, 0);
+  CHECK(aerodynamic_loads(body, 0, y, Mat3::Identity(), fields).torque.norm() == 0);
 }

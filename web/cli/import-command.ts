@@ -12,7 +12,7 @@ import { writeOutput } from './io.js';
 
 const USAGE =
   'usage: hedgehog import MESH [--scale S] [--up y|z (default y)] [--material auto|thin|solid] ' +
-  '[--density D] [--surface-panels] [-o design.json]';
+  '[--density D] [--no-surface-panels] [-o design.json]';
 
 function numberOption(value: string | undefined, name: string): number | undefined {
   if (value === undefined) return undefined;
@@ -36,7 +36,7 @@ export async function importCommand(core: HedgehogCore, argv: string[]): Promise
   const args = parseArgs(
     argv,
     ['--scale', '--up', '--material', '--density', '-o'],
-    ['--surface-panels'],
+    ['--no-surface-panels'],
   );
   const [path] = args.positionals;
   if (!path) throw new UsageError(USAGE);
@@ -51,7 +51,7 @@ export async function importCommand(core: HedgehogCore, argv: string[]): Promise
     scale: numberOption(stringOption(args, '--scale'), '--scale'),
     upAxis: up as ImportOptions['upAxis'],
     material: material as ImportOptions['material'],
-    surfacePanels: args.options.get('--surface-panels') === true,
+    surfacePanels: args.options.get('--no-surface-panels') !== true,
     // One density flag: areal (kg/m²) for a thin shell, volume (kg/m³) for a solid.
     arealDensity: density,
     density,

@@ -23,7 +23,7 @@ const USAGE = `usage: hedgehog <command> [options]
   simulate design.json [-o out.json|out.csv|out.glb] [--exact]
                                         the falling motion
   import MESH [--scale S] [--up y|z] [--material auto|thin|solid] [--density D]
-       [--surface-panels] [-o design.json]
+       [--no-surface-panels] [-o design.json]
                                         a design from an OBJ, STL or glTF/GLB mesh
   stats design.json                     the fall's motion statistics
   ensemble design.json [--count 32] [--seed 1] [--tilt 10] [--spin 0] [--throw 0]

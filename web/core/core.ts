@@ -244,13 +244,20 @@ export class HedgehogCore {
 
   /**
    * The default c_R of a design (m³, per body axis): the strip integral with the finite-span
-   * factor of the planform's aspect ratio and the thickness factor (presets/rotational_lift.h).
+   * factor of the planform's aspect ratio and the thickness factor; and its aerodynamic centre
+   * per body axis (m, a quarter of the mean chord; presets/rotational_lift.h).
    */
-  bodyRotationalLift(mesh: TriangleMesh, kind: 'thin' | 'solid'): [number, number, number] {
-    const [c] = this.run(
+  bodyRotationalLift(
+    mesh: TriangleMesh,
+    kind: 'thin' | 'solid',
+  ): {
+    lift: [number, number, number];
+    arm: [number, number, number];
+  } {
+    const [c, arm] = this.run(
       [{ data: mesh.vertices }, { data: mesh.triangles, int: true }],
-      [3],
-      ([v, t], [o]) =>
+      [3, 3],
+      ([v, t], [o, a]) =>
         this.wasm._hh_body_rotational_lift(
           v,
           mesh.vertices.length / 3,
@@ -258,9 +265,10 @@ export class HedgehogCore {
           mesh.triangles.length / 3,
           kind === 'thin' ? 1 : 0,
           o,
+          a,
         ),
     );
-    return [c[0], c[1], c[2]];
+    return { lift: [c[0], c[1], c[2]], arm: [arm[0], arm[1], arm[2]] };
   }
 
   /**

@@ -93,6 +93,7 @@ export interface HedgehogWasm {
     nTris: number,
     thin: number,
     cOut: Ptr,
+    armOut: Ptr,
   ): number;
   _hh_surface_panels(
     vertices: Ptr,

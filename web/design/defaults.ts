@@ -72,6 +72,7 @@ function buildDefaults(): DesignDefaults {
     wind: air.wind,
     rotationalDrag: air.rotationalDrag,
     rotationalLift: air.rotationalLift,
+    rotationalLiftArm: air.rotationalLiftArm,
     gust: air.gust,
     surface: air.surface,
   };

@@ -25,6 +25,7 @@ export const PARAM_LABELS: Readonly<Record<string, ParamLabel>> = {
   'air.wind': { label: 'wind', unit: 'm/s' },
   'air.rotationalDrag': { label: 'rotational drag', unit: 'm⁵' },
   'air.rotationalLift': { label: 'rotational lift', unit: 'm³' },
+  'air.rotationalLiftArm': { label: 'rotational lift centre', unit: 'm' },
   'air.surface.panels': { label: 'surface panels', unit: 'm, m²' },
   'air.surface.oneSided': { label: 'one-sided panels', unit: '' },
   'air.gust.seed': { label: 'gust seed', unit: '' },

@@ -25,7 +25,15 @@ const DESIGN_KEYS: Order = [
 ];
 const SECTION_KEYS: Readonly<Record<string, Order>> = {
   body: ['mass', 'inertia', 'mesh', 'meshScale', 'addedMass'],
-  air: ['density', 'wind', 'rotationalDrag', 'rotationalLift', 'gust', 'surface'],
+  air: [
+    'density',
+    'wind',
+    'rotationalDrag',
+    'rotationalLift',
+    'rotationalLiftArm',
+    'gust',
+    'surface',
+  ],
   initial: ['position', 'orientation', 'velocity', 'angularVelocity'],
   sim: ['duration', 'dt', 'fps', 'ground', 'start'],
   fit: ['prior'],

@@ -88,6 +88,7 @@ export const SIM_FIELDS: readonly LayoutField[] = Object.freeze([
   field('sim.start', 'START', 1, 'scalar', [0, 1e6], 's', [0]),
   field('air.surface.panels', 'SURFACE_PANELS', 96, 'panels', [-1e3, 1e3], 'm, m^2', zeros(96)),
   field('air.surface.oneSided', 'SURFACE_ONE_SIDED', 1, 'integer', [0, 1], '', [0]),
+  field('air.rotationalLiftArm', 'ROTATIONAL_LIFT_ARM', 3, 'vector', [0, 1e3], 'm', zeros(3)),
 ]);
 
 /** Offset of each field in the block, by key path. */

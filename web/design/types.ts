@@ -106,6 +106,11 @@ export interface Air extends UnknownKeys {
   rotationalDrag: Vec3;
   /** c_R per body axis, m³, ≥ 0 (rotational lift, model.md; 0 turns it off). */
   rotationalLift: Vec3;
+  /**
+   * The rotational lift's aerodynamic centre per body axis, m (a quarter of the mean chord
+   * across the axis; 0: at the centre of mass). docs/physics.md.
+   */
+  rotationalLiftArm: Vec3;
   /** Gusts on top of the mean wind (intensity 0: steady). */
   gust: Gust;
   /** The surface panels of the rotation coupling (none: off; docs/physics.md). */

@@ -133,6 +133,7 @@ export const PRESET_DEFAULT_KEYS: readonly string[] = Object.freeze([
   'body.addedMass.translational',
   'body.addedMass.rotational',
   'air.rotationalLift',
+  'air.rotationalLiftArm',
   'air.surface.panels',
   'air.surface.oneSided',
 ]);
@@ -242,6 +243,7 @@ function readAir(value: unknown): Air {
     wind: readSimKey(get, 'air.wind'),
     rotationalDrag: readSimKey(get, 'air.rotationalDrag'),
     rotationalLift: readSimKey(get, 'air.rotationalLift'),
+    rotationalLiftArm: readSimKey(get, 'air.rotationalLiftArm'),
     gust,
     surface,
   };

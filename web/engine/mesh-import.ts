@@ -63,7 +63,7 @@ export interface ImportOptions {
   upAxis?: 'y' | 'z';
   /** auto: a closed mesh is a solid, any other a thin shell. */
   material?: 'auto' | 'thin' | 'solid';
-  /** The surface panels of the rotation coupling (off by default; docs/physics.md). */
+  /** The surface panels of the rotation coupling (default true; docs/physics.md). */
   surfacePanels?: boolean;
   /** kg/m², for a thin shell. */
   arealDensity?: number;
@@ -345,14 +345,13 @@ export function importDesign(
     mesh: read.fileName,
     material: solid ? { kind: 'solid', density } : { kind: 'thin', arealDensity },
     // Every estimate as it is (no per-shape factor): the added mass of the equivalent
-    // ellipsoid, c_R of the finite body (thin or solid: a thick body's factor makes it small)
-    // and c_rot (presetDesign; docs/physics.md). The surface panels of the rotation coupling
-    // only where asked for (options.surfacePanels): quasi-steady per panel, they damp a
-    // tumbling card to a standstill (docs/physics.md, "The surface panels: measured").
+    // ellipsoid, c_R of the finite body at its aerodynamic centre (thin or solid: a thick
+    // body's factor makes it small), c_rot and the surface panels of the rotation coupling
+    // (presetDesign; docs/physics.md, "Rotation-dependent loads of a finite body").
     rotationalDragScale: 1,
     rotationalLiftScale: 1,
     rotationalLiftModel: 'finite',
-    surfaceScale: options.surfacePanels ? 1 : 0,
+    surfaceScale: options.surfacePanels === false ? 0 : 1,
     smoothing: null,
     initial: {
       position: [0, Math.max(2, 3 * size), 0],

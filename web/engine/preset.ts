@@ -140,10 +140,12 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
   const addedMass = core.addedMass(body.mesh, kind, airDensity);
   const finite = spec.rotationalLiftModel === 'finite';
   const liftScale = perAxis(spec.rotationalLiftScale ?? (finite || kind === 'thin' ? 1 : 0));
-  const estimate = finite
-    ? core.bodyRotationalLift(body.mesh, kind)
-    : core.rotationalLift(body.mesh);
+  const finiteLift = finite ? core.bodyRotationalLift(body.mesh, kind) : null;
+  const estimate = finiteLift ? finiteLift.lift : core.rotationalLift(body.mesh);
   const lift = estimate.map((c, i) => c * liftScale[i]) as Vec3;
+  // The strip model's lift acts at the centre of mass (the preset files' factors were measured
+  // so); the finite body's at its aerodynamic centre.
+  const liftArm: Vec3 = finiteLift ? finiteLift.arm : [0, 0, 0];
   const surfaceScale = spec.surfaceScale ?? 0;
   const panels = surfaceScale > 0 ? core.surfacePanels(body.mesh, kind) : [];
   for (const row of panels) for (let i = 3; i < 6; i++) row[i] *= surfaceScale;
@@ -168,6 +170,7 @@ export function presetDesign(core: HedgehogCore, spec: PresetSpec, mesh: Triangl
       wind: [...DEFAULTS.air.wind] as Vec3,
       rotationalDrag: sampled.rotationalDrag.map((c, i) => c * scale[i]) as Vec3,
       rotationalLift: lift,
+      rotationalLiftArm: liftArm,
       surface: { panels, oneSided: kind === 'solid' ? 1 : 0 },
       ...structuredClone(spec.air ?? {}),
     },

@@ -3,7 +3,8 @@
 // goes with its area (s²), a solid's with its volume (s³); inertia is mass × length², the
 // air's loads at a given speed go with area (c_F, m², × s²) and area × length (c_T, m³, × s³),
 // the added mass with the displaced volume (A, kg, × s³; B, kg·m², × s⁵), the rotational
-// lift c_R (m³) × s³ and the rotational drag c_rot (m⁵) × s⁵. The mesh drawn and used for
+// lift c_R (m³) × s³ and the rotational drag c_rot (m⁵) × s⁵, the lift's aerodynamic centre
+// (m) × s, the surface panels' positions × s and areas × s². The mesh drawn and used for
 // contact is scaled by s through body.meshScale.
 import type { Design, Vec3 } from '../design/types.js';
 import type { BodyKind } from './scene.js';
@@ -66,6 +67,13 @@ export function scaledBody(
       ...air,
       rotationalDrag: scaleVec(air.rotationalDrag, k.rotationalDrag),
       rotationalLift: scaleVec(air.rotationalLift, k.rotationalLift),
+      rotationalLiftArm: scaleVec(air.rotationalLiftArm, k.mesh),
+      surface: {
+        ...air.surface,
+        panels: air.surface.panels.map((row) =>
+          row.map((x, i) => x * (i < 3 ? k.mesh : k.mesh * k.mesh)),
+        ),
+      },
     },
   };
 }

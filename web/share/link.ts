@@ -310,6 +310,7 @@ const NEW_KEYS: readonly string[] = [
   'body.meshScale',
   'air.rotationalLift',
   'air.gust',
+  'air.rotationalLiftArm',
   'air.surface',
   'sim.start',
   'fit',

@@ -53,13 +53,13 @@ int hh_rotational_lift(const double* vertices, int n_vertices, const int* triang
 }
 
 int hh_body_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
-                          int n_tris, int thin, double* c_out) {
-  if (!c_out) return fail(HH_BAD_ARGUMENT, "null output array");
-  Eigen::Vector3d c;
+                            int n_tris, int thin, double* c_out, double* arm_out) {
+  if (!c_out || !arm_out) return fail(HH_BAD_ARGUMENT, "null output array");
+  Eigen::Vector3d c, arm;
   const std::string error = mesh_body_rotational_lift(
-      mesh_args(vertices, n_vertices, triangles, n_tris), thin != 0, c);
+      mesh_args(vertices, n_vertices, triangles, n_tris), thin != 0, c, arm);
   if (!error.empty()) return fail(HH_BAD_ARGUMENT, error);
-  for (int i = 0; i < 3; ++i) c_out[i] = c[i];
+  for (int i = 0; i < 3; ++i) c_out[i] = c[i], arm_out[i] = arm[i];
   return HH_OK;
 }
 

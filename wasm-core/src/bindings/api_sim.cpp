@@ -58,6 +58,7 @@ int read_params(const double* p, BodyParams& body, State& y, RunSettings& run) {
   body.added_mass = mat3_at(p, HH_P_ADDED_MASS);
   body.added_inertia = mat3_at(p, HH_P_ADDED_INERTIA);
   body.rotational_lift = vec3_at(p, HH_P_ROTATIONAL_LIFT);
+  body.rotational_lift_arm = vec3_at(p, HH_P_ROTATIONAL_LIFT_ARM);
   GustParams gust;
   gust.seed = std::uint64_t(p[HH_P_GUST_SEED]);
   gust.sigma_h = p[HH_P_GUST_INTENSITY];

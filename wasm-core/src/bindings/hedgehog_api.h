@@ -120,10 +120,11 @@ int hh_added_mass(const double* vertices, int n_vertices, const int* triangles, 
 int hh_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
                        int n_tris, double* c_out);
 // The design's default c_R (3, m^3): the strip integrals above with the finite-span factor
-// of the planform's aspect ratio and the thickness factor (presets/rotational_lift.h).
+// of the planform's aspect ratio and the thickness factor, and the lift's aerodynamic centre
+// per body axis (3, m: a quarter of the mean chord) (presets/rotational_lift.h).
 // thin != 0: a thin shell (principal axes of area), else a solid (of volume).
 int hh_body_rotational_lift(const double* vertices, int n_vertices, const int* triangles,
-                          int n_tris, int thin, double* c_out);
+                            int n_tris, int thin, double* c_out, double* arm_out);
 // The surface panels of the rotation coupling (presets/surface_panels.h, sim/surface_loads.h):
 // at most 16 rows [x, y, z, a n_x, a n_y, a n_z] into rows_out (room for 96 doubles), their
 // number into count_out. closed != 0: a solid's outward panels (felt on the windward side).

@@ -27,7 +27,8 @@ enum hh_sim_param {
   HH_P_START = 63,
   HH_P_SURFACE_PANELS = 64,
   HH_P_SURFACE_ONE_SIDED = 160,
-  HH_SIM_PARAMS = 161
+  HH_P_ROTATIONAL_LIFT_ARM = 161,
+  HH_SIM_PARAMS = 164
 };
 
 enum hh_param_check {
@@ -54,7 +55,7 @@ struct hh_param_field {
   const char* unit;
 };
 
-constexpr int HH_SIM_FIELD_COUNT = 23;
+constexpr int HH_SIM_FIELD_COUNT = 24;
 constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"body.mass", HH_P_MASS, 1, HH_CHECK_SCALAR, 1e-7, 1000.0, 1, "kg"},
     {"body.inertia", HH_P_INERTIA, 9, HH_CHECK_SPD, 1e-18, 1000.0, 1, "kg m^2"},
@@ -79,6 +80,7 @@ constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"sim.start", HH_P_START, 1, HH_CHECK_SCALAR, 0.0, 1000000.0, 1, "s"},
     {"air.surface.panels", HH_P_SURFACE_PANELS, 96, HH_CHECK_PANELS, -1000.0, 1000.0, 1, "m, m^2"},
     {"air.surface.oneSided", HH_P_SURFACE_ONE_SIDED, 1, HH_CHECK_INTEGER, 0.0, 1.0, 1, ""},
+    {"air.rotationalLiftArm", HH_P_ROTATIONAL_LIFT_ARM, 3, HH_CHECK_VECTOR, 0.0, 1000.0, 1, "m"},
 };
 
 constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
@@ -105,5 +107,6 @@ constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
     0.0,  // sim.start
     0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,  // air.surface.panels
     0.0,  // air.surface.oneSided
+    0.0, 0.0, 0.0,  // air.rotationalLiftArm
 };
 #endif

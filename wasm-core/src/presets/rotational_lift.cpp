@@ -124,13 +124,13 @@ double thickness_factor(double thickness, double chord) {
 }
 
 std::string mesh_body_rotational_lift(const MeshView& mesh, bool thin, Eigen::Vector3d& c,
-                                    int strips) {
+                                      Eigen::Vector3d& arm, int strips) {
   Eigen::Matrix3d q;
   ChordIntegrals about[3];
   double thickness = 0;
   const std::string error = principal_strips(mesh, thin, strips, q, about, thickness);
   if (!error.empty()) return error;
-  Eigen::Vector3d principal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d principal = Eigen::Vector3d::Zero(), quarter = Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i) {
     const ChordIntegrals& s = about[i];
     if (!(s.plain > 0)) continue;
@@ -138,8 +138,10 @@ std::string mesh_body_rotational_lift(const MeshView& mesh, bool thin, Eigen::Ve
     const double mean_chord = s.plain / s.span;
     principal[i] = kRotationalLiftConstant * s.squared * finite_span_factor(aspect) *
                    thickness_factor(thickness, mean_chord);
+    if (principal[i] > 0) quarter[i] = 0.25 * mean_chord;
   }
   c = (q * principal.asDiagonal() * q.transpose()).diagonal();
+  arm = (q * quarter.asDiagonal() * q.transpose()).diagonal();
   return "";
 }
 

@@ -50,7 +50,9 @@ double thickness_factor(double thickness, double chord);
 // with b_i the extent along axis i and S_i = integral l_i ds the planform's area, times
 // thickness_factor(h, S_i / b_i) with h the extent across the plane (thin: the depth of
 // a curved shell). thin: the principal axes of area (else of volume) as in added_mass.h.
+// arm: the lift's aerodynamic centre per body axis (sim/loads.h), a quarter of the mean
+// chord S_i / b_i (0 where c_R is 0), taken to the body axes as c is.
 std::string mesh_body_rotational_lift(const MeshView& mesh, bool thin, Eigen::Vector3d& c,
-                                    int strips = kLiftStrips);
+                                      Eigen::Vector3d& arm, int strips = kLiftStrips);
 
 }  // namespace hedgehog

@@ -28,8 +28,22 @@ Loads aerodynamic_loads(const BodyParams& body, double t, const State& y, const 
     const double g = body.gravity.norm();
     if (g > 0) out.direction = r.transpose() * (-body.gravity / g);
   }
-  if (!body.rotational_lift.isZero(0))  // f_R = 1/2 rho (c_R o omega) x V, V = -u_b
-    out.force_body -= (0.5 * body.density) * body.rotational_lift.cwiseProduct(y.w).cross(ub);
+  if (!body.rotational_lift.isZero(0)) {  // f_R = 1/2 rho (c_R o omega) x V, V = -u_b
+    const double q = 0.5 * body.density;
+    out.force_body -= q * body.rotational_lift.cwiseProduct(y.w).cross(ub);
+    // Each axis's lift at its aerodynamic centre r_i = -k_i (d . c_i) c_i (up the chord c_i):
+    // tau = sum_i r_i x f_R,i, f_R,i = -q c_R,i omega_i (e_i x u_b); with d = u_b / s,
+    // r_i x f_R,i = q c_R,i omega_i k_i (u_b . c_i) / s  c_i x (e_i x u_b).
+    if (body.lift_arm && s >= kMinAirSpeed) {
+      for (int i = 0; i < 3; ++i) {
+        const double k = body.rotational_lift_arm[i] * body.rotational_lift[i] * y.w[i];
+        if (k == 0) continue;
+        const Vec3 c = body.lift_chords.col(i);
+        const Vec3 lift_dir = Mat3::Identity().col(i).cross(ub);  // e_i x u_b
+        out.torque += (q * k * ub.dot(c) / s) * c.cross(lift_dir);
+      }
+    }
+  }
   if (body.surface.on())
     add_surface_coupling(body.surface, body.density, ub, y.w, out.force_body, out.torque);
   if (world_force) out.force = r * out.force_body;

@@ -7,6 +7,14 @@
 //   rotational lift, body frame: f_R = 1/2 rho (c_R o omega) x V with V = -u_b (the body's
 //     velocity relative to the air), added to f_b (only where c_R != 0, so that c_R = 0 is
 //     today's model bit for bit);  f = R(q) (f_b + f_R) (world)
+//   the rotational lift acts at its aerodynamic centre (APW's circulation of rotation is a
+//     bound vortex; like a wing's lift it acts a quarter chord up from the centre, the
+//     centre of pressure of the per-face model at small incidence): per body axis i,
+//     r_i = -k_i (d . c_i) c_i with k_i = air.rotationalLiftArm (a quarter of the mean chord
+//     across axis i) and c_i = e_i x n / |e_i x n| the chord direction (n the plate normal:
+//     the principal axis of the largest moment of inertia), so that the arm is k_i when the
+//     air streams along the chord and 0 broadside (e(alpha) = 0.25 cos alpha of the faces);
+//     tau_b += sum_i r_i x f_R,i (only where k != 0: k = 0 is the centred lift bit for bit)
 //   rotational drag, body axis i: tau_rot,i = -1/2 rho |omega| c_rot,i omega_i
 //   the rotation coupling of the surface panels (surface_loads.h), added to f_b and tau_b
 //     (only where the body has panels)

@@ -12,6 +12,8 @@
 #include "sim/quaternion.h"
 #include "sim/surface_loads.h"
 
+#include <Eigen/Eigenvalues>
+
 namespace hedgehog {
 
 struct BodyParams {
@@ -25,6 +27,7 @@ struct BodyParams {
   Mat3 added_mass = Mat3::Zero();       // A, translational added mass, body frame, kg
   Mat3 added_inertia = Mat3::Zero();    // B, rotational added mass, body frame, kg m^2
   Vec3 rotational_lift = Vec3::Zero();  // c_R per body axis, m^3
+  Vec3 rotational_lift_arm = Vec3::Zero();  // k per body axis, m: the lift's aerodynamic centre
   GustField gust;                       // the wind w(t, x) about the mean `wind`
   SurfacePanels surface;                // the rotation coupling's panels (none: off)
 
@@ -33,6 +36,11 @@ struct BodyParams {
   Mat3 moving_inertia = Mat3::Identity();      // I + B
   Mat3 moving_inertia_inv = Mat3::Identity();  // (I + B)^-1
   Mat3 moving_mass_inv = Mat3::Identity();     // (m 1 + A)^-1, used where kirchhoff
+  // The chord directions of the rotational lift's aerodynamic centre (loads.h): for body
+  // axis i, e_i x n normalised, n the principal axis of the largest moment of inertia (a
+  // plate's normal); formed where rotational_lift_arm != 0.
+  Mat3 lift_chords = Mat3::Zero();  // column i: the chord direction for axis i
+  bool lift_arm = false;
 };
 
 // Fills the derived members of body from mass, inertia, added_mass and added_inertia.
@@ -43,6 +51,16 @@ inline void prepare_body(BodyParams& body) {
   body.moving_inertia_inv = body.moving_inertia.inverse();
   body.kirchhoff = !body.added_mass.isZero(0);
   body.moving_mass_inv = (body.mass * Mat3::Identity() + body.added_mass).inverse();
+  body.lift_arm = !body.rotational_lift_arm.isZero(0) && !body.rotational_lift.isZero(0);
+  if (body.lift_arm) {
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(body.inertia);
+    const Vec3 normal = eig.eigenvectors().col(2);  // the largest principal moment
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 chord = Mat3::Identity().col(i).cross(normal);
+      const double length = chord.norm();
+      body.lift_chords.col(i) = length > 1e-9 ? Vec3(chord / length) : Vec3::Zero();
+    }
+  }
 }
 
 struct State {

@@ -20,21 +20,17 @@ void SurfacePanels::set(const double* rows, int n_rows, bool closed) {
 }
 
 namespace {
-// The plate law's load per (rho/2 a) for the air (ux, uy, uz) on a panel of unit normal n,
-// added with weight w into (fx, fy, fz). One-sided: only where u.n < 0.
-inline void plate_load(double ux, double uy, double uz, double nx, double ny, double nz,
-                       bool one_sided, double w, double& fx, double& fy, double& fz) {
-  const double s2 = ux * ux + uy * uy + uz * uz;
-  if (!(s2 > 1e-24)) return;
+// The windward stagnation pressure's load per (rho/2 a) for the air (ux, uy, uz) on a panel of
+// unit normal n, u_n |u_n| n, added with weight w into (fx, fy, fz). One-sided: only where
+// u.n < 0 (the outward normal meets the air).
+inline void stagnation_load(double ux, double uy, double uz, double nx, double ny, double nz,
+                            bool one_sided, double w, double& fx, double& fy, double& fz) {
   const double un = ux * nx + uy * ny + uz * nz;
   if (one_sided && un >= 0) return;
-  const double s = std::sqrt(s2), inv_s = 1 / s;
-  const double cn = w * un * (2.8 * s - 0.4 * un * un * inv_s);  // along n
-  const double ct = w * 0.4 * (s2 - un * un) * inv_s;           // along u_t
-  const double tx = ux - un * nx, ty = uy - un * ny, tz = uz - un * nz;
-  fx += cn * nx + ct * tx;
-  fy += cn * ny + ct * ty;
-  fz += cn * nz + ct * tz;
+  const double cn = w * un * std::abs(un);
+  fx += cn * nx;
+  fy += cn * ny;
+  fz += cn * nz;
 }
 }  // namespace
 
@@ -49,9 +45,11 @@ void add_surface_coupling(const SurfacePanels& p, double rho, const Vec3& ub, co
     const double vx = wy * rz - wz * ry, vy = wz * rx - wx * rz, vz = wx * ry - wy * rx;
     double gx = 0, gy = 0, gz = 0;
     const double a = p.area[k];
-    plate_load(ux - vx, uy - vy, uz - vz, p.nx[k], p.ny[k], p.nz[k], p.one_sided, a, gx, gy, gz);
-    plate_load(ux, uy, uz, p.nx[k], p.ny[k], p.nz[k], p.one_sided, -a, gx, gy, gz);
-    plate_load(-vx, -vy, -vz, p.nx[k], p.ny[k], p.nz[k], p.one_sided, -a, gx, gy, gz);
+    const double nx = p.nx[k], ny = p.ny[k], nz = p.nz[k];
+    const bool one = p.one_sided;
+    stagnation_load(ux - vx, uy - vy, uz - vz, nx, ny, nz, one, a, gx, gy, gz);
+    stagnation_load(ux, uy, uz, nx, ny, nz, one, -a, gx, gy, gz);
+    stagnation_load(-vx, -vy, -vz, nx, ny, nz, one, -a, gx, gy, gz);
     fx += gx, fy += gy, fz += gz;
     tx += ry * gz - rz * gy;
     ty += rz * gx - rx * gz;
