@@ -1,22 +1,56 @@
-// `hedgehog scene scene.json [-o out.glb|out.json|out.csv] [--threads N]` (formats.md "New
-// commands"): the scene read and checked in full (designs named by file are read relative to
-// the scene file), its objects simulated on N worker threads (default: every core; 1: in this
-// thread), and only then the output written. A progress line goes to stderr when it is a
-// terminal; keys the scene format does not know are reported there and ignored.
+// `hedgehog scene scene.json [-o out.glb|out.json|out.csv|out.usda|out.usdz] [--threads N]
+// [--shard i/n]` (formats.md "New commands", "Contact, sets, USD, shards"): the scene read and
+// checked in full (designs named by file are read relative to the scene file), the output
+// opened (a path that cannot be written is bad input, found before any fall runs), its
+// objects (a shard's: shard.ts) simulated on N worker threads (default: every core; 1: in
+// this thread), and then the output written chunk by chunk to a temporary file renamed into
+// place at the end (output-file.ts). A progress line goes to stderr when it is a terminal;
+// keys the scene format does not know are reported there and ignored.
 import { readFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
-import { dirname, resolve } from 'node:path';
+import { basename, dirname, resolve } from 'node:path';
 
 import type { HedgehogCore } from '../core/core.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
+import type { ShardRecord } from '../scene/outputs.js';
+import {
+  sceneResultCsv,
+  sceneResultGlb,
+  sceneResultJsonChunks,
+  sceneResultUsdaChunks,
+} from '../scene/outputs.js';
+import type { SceneRun } from '../scene/run.js';
 import { inThreadRunner, prepareScene, runScene } from '../scene/run.js';
 import { parseSceneText } from '../scene/validate.js';
 import type { DesignFiles } from '../scene/validate.js';
+import { usdzEntryName } from '../share/usdz.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
-import { publicAssets, readInput, writeOutput } from './io.js';
+import { publicAssets, readInput } from './io.js';
+import type { OutputFile } from './output-file.js';
+import { withOutput } from './output-file.js';
+import { writeUsdz } from './usdz-file.js';
 import { workerRunner } from './scene-pool.js';
+import { parseShard, shardIndices, shardRecord } from './shard.js';
 
-const USAGE = 'usage: hedgehog scene scene.json [-o out.glb|out.json|out.csv] [--threads N]';
+const USAGE =
+  'usage: hedgehog scene scene.json [-o out.glb|out.json|out.csv|out.usda|out.usdz] [--threads N] [--shard i/n]';
+
+/** The outputs by extension, and those a shard may write (the ones `hedgehog merge` joins). */
+const FORMATS = ['json', 'csv', 'glb', 'usda', 'usdz'] as const;
+type Format = (typeof FORMATS)[number];
+const SHARD_FORMATS: readonly Format[] = ['json', 'usda', 'glb'];
+
+/** The output's format from its extension (JSON where there is no -o). */
+export function outputFormat<F extends string>(out: string | undefined, formats: readonly F[]): F {
+  if (out === undefined) return formats[0];
+  const ext = /\.([A-Za-z]+)$/.exec(out)?.[1]?.toLowerCase();
+  const format = formats.find((f) => f === ext);
+  if (!format) {
+    const names = formats.map((f) => `.${f}`);
+    const list = `${names.slice(0, -1).join(', ')} or ${names[names.length - 1]}`;
+    throw new UsageError(`-o ${out}: the output must end in ${list}`);
+  }
+  return format;
+}
 
 /** Most worker threads one run starts. */
 export const MAX_THREADS = 256;
@@ -56,26 +90,61 @@ function progressLine(): ((done: number, total: number) => void) | undefined {
   };
 }
 
+/** The run written as `format` (a shard's record in it where there is one). */
+function writeRun(
+  output: OutputFile,
+  format: Format,
+  run: SceneRun,
+  shard: ShardRecord | undefined,
+): void {
+  switch (format) {
+    case 'json':
+      for (const chunk of sceneResultJsonChunks(run, shard)) output.write(chunk);
+      return;
+    case 'csv':
+      output.write(sceneResultCsv(run));
+      return;
+    case 'glb':
+      output.write(sceneResultGlb(run, shard));
+      return;
+    case 'usda':
+      for (const chunk of sceneResultUsdaChunks(run, { shard })) output.write(chunk);
+      return;
+    case 'usdz': {
+      const stem = basename(output.path ?? 'scene').replace(/\.usdz$/i, '');
+      writeUsdz(output, usdzEntryName(stem), sceneResultUsdaChunks(run, { shard }));
+      return;
+    }
+  }
+}
+
 export async function sceneCommand(core: HedgehogCore, argv: string[]): Promise<void> {
-  const args = parseArgs(argv, ['-o', '--threads']);
+  const args = parseArgs(argv, ['-o', '--threads', '--shard']);
   const [path] = args.positionals;
   if (!path || args.positionals.length > 1) throw new UsageError(USAGE);
   const out = stringOption(args, '-o');
-  const format = out?.toLowerCase().match(/\.(json|csv|glb)$/)?.[1] ?? (out ? undefined : 'json');
-  if (!format) throw new UsageError(`-o ${out}: the output must end in .json, .csv or .glb`);
+  const format = outputFormat(out, FORMATS);
   const threads = threadCount(stringOption(args, '--threads'));
+  const choice = parseShard(stringOption(args, '--shard'));
+  if (choice && !SHARD_FORMATS.includes(format)) {
+    throw new UsageError(
+      `--shard ${choice.index}/${choice.of}: a shard writes .json, .usda or .glb (the outputs hedgehog merge joins), not .${format}`,
+    );
+  }
 
   const { scene, ignored } = parseSceneText(readInput(path, 'scene'), filesBeside(path));
+  if (choice && choice.of > scene.count) {
+    throw new UsageError(
+      `--shard ${choice.index}/${choice.of}: the scene has ${scene.count} objects, so at most ${scene.count} shards`,
+    );
+  }
   for (const key of ignored) process.stderr.write(`hedgehog scene: ${key}: unknown key, ignored\n`);
-  const prepared = await prepareScene(core, publicAssets, scene);
-  for (const note of prepared.notes) process.stderr.write(`hedgehog scene: ${note}\n`);
-  const runner = threads === 1 ? inThreadRunner(core, prepared) : workerRunner(prepared, threads);
-  const run = await runScene(prepared, runner, { onProgress: progressLine() });
-  const data =
-    format === 'glb'
-      ? sceneResultGlb(run)
-      : format === 'csv'
-        ? sceneResultCsv(run)
-        : sceneResultJson(run);
-  writeOutput(out, data);
+  await withOutput(out, async (output) => {
+    const prepared = await prepareScene(core, publicAssets, scene);
+    for (const note of prepared.notes) process.stderr.write(`hedgehog scene: ${note}\n`);
+    const runner = threads === 1 ? inThreadRunner(core, prepared) : workerRunner(prepared, threads);
+    const indices = choice ? shardIndices(choice, scene.count) : undefined;
+    const run = await runScene(prepared, runner, { onProgress: progressLine(), indices });
+    writeRun(output, format, run, choice ? shardRecord(prepared, choice) : undefined);
+  });
 }

@@ -212,20 +212,23 @@ export function poolRunner(
 export interface RunOptions {
   /** Called as objects finish: how many are done, of how many. */
   onProgress?: (done: number, total: number) => void;
+  /** The objects to run, ascending (a shard's); absent: every object. */
+  indices?: readonly number[];
 }
 
-/** Every object of the prepared scene run by `runner`, in object order. */
+/** The objects of the prepared scene (every one, or `options.indices`) run by `runner`, in order. */
 export async function runScene(
   prepared: PreparedScene,
   runner: ObjectRunner,
   options: RunOptions = {},
 ): Promise<SceneRun> {
-  const total = prepared.draws.length;
+  const indices = options.indices ?? prepared.draws.map((d) => d.index);
+  const total = indices.length;
   let done = 0;
-  const indices = prepared.draws.map((d) => d.index);
   const results = await runner(indices, () => options.onProgress?.(++done, total));
-  const objects = prepared.draws.map((draw, i) => {
-    const keys = preparedObjectKeys(prepared, i);
+  const objects = indices.map((index, i) => {
+    const draw = prepared.draws[index];
+    const keys = preparedObjectKeys(prepared, index);
     const design = { ...prepared.scene.designs[draw.design].design, ...keys };
     return { draw, keys, trajectory: toTrajectory(design, results[i]) };
   });

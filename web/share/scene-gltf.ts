@@ -27,8 +27,8 @@ export interface SceneGlbObject {
   trajectory: Trajectory;
 }
 
-/** Colours of the designs' materials, in turn (linear RGBA). */
-const PALETTE: [number, number, number, number][] = [
+/** Colours of the designs' materials, in turn (linear RGBA; the .usda's display colours too). */
+export const DESIGN_COLOURS: [number, number, number, number][] = [
   [0.8, 0.45, 0.15, 1],
   [0.85, 0.75, 0.2, 1],
   [0.55, 0.25, 0.1, 1],
@@ -72,18 +72,19 @@ export function objectKeys(release: number, trajectory: Trajectory): ObjectKeys 
   return { times: Float32Array.from(times), frames, held };
 }
 
-/** The .glb bytes of the scene. */
+/** The .glb bytes of the scene; `extras` (a shard's record) goes in the asset's extras. */
 export function sceneToGlb(
   name: string,
   designs: readonly SceneGlbDesign[],
   objects: readonly SceneGlbObject[],
+  extras?: Record<string, unknown>,
 ): Uint8Array {
   const buffer = new GltfBuffer();
   const meshes = designs.map((d, j) => ({
     name: d.name,
     primitives: [buffer.addMesh(d.mesh ?? placeholderMesh(), j)],
   }));
-  const materials = designs.map((d, j) => bodyMaterial(d.name, PALETTE[j % PALETTE.length]));
+  const materials = designs.map((d, j) => bodyMaterial(d.name, DESIGN_COLOURS[j % DESIGN_COLOURS.length]));
   const nodes: Record<string, unknown>[] = [];
   const samplers: Record<string, unknown>[] = [];
   const channels: Record<string, unknown>[] = [];
@@ -113,7 +114,7 @@ export function sceneToGlb(
     });
   });
   return buffer.toGlb({
-    asset: GLTF_ASSET,
+    asset: extras ? { ...GLTF_ASSET, extras } : GLTF_ASSET,
     scene: 0,
     scenes: [{ name, nodes: nodes.map((_, i) => i) }],
     nodes,

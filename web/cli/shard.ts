@@ -1,0 +1,62 @@
+// Shards of a scene for a farm (docs/scenes.md "Shards and merge"): `--shard i/n` runs the
+// objects whose index is ≡ i − 1 (mod n), and its output carries a record (shard i of n, the
+// scene's fingerprint, its seed and object count) that `hedgehog merge` checks: shards of one
+// scene and seed only, each shard once, none missing.
+import { createHash } from 'node:crypto';
+
+import type { ShardRecord } from '../scene/outputs.js';
+import type { PreparedScene } from '../scene/run.js';
+import { UsageError } from './args.js';
+
+export interface ShardChoice {
+  /** 1 … of. */
+  index: number;
+  of: number;
+}
+
+/** Most shards of one scene: one per object at most, and never more than this. */
+export const MAX_SHARDS = 100000;
+
+/** `--shard i/n`: two integers, 1 ≤ i ≤ n. */
+export function parseShard(text: string | undefined): ShardChoice | undefined {
+  if (text === undefined) return undefined;
+  const match = /^\s*(\d+)\s*\/\s*(\d+)\s*$/.exec(text);
+  const expected = 'expected i/n, shard i of n with 1 ≤ i ≤ n (e.g. 2/8)';
+  if (!match) throw new UsageError(`--shard ${text}: ${expected}`);
+  const index = Number(match[1]);
+  const of = Number(match[2]);
+  if (of < 1) throw new UsageError(`--shard ${text}: no shards (n = ${of}); ${expected}`);
+  if (of > MAX_SHARDS) throw new UsageError(`--shard ${text}: more than ${MAX_SHARDS} shards`);
+  if (index < 1 || index > of) {
+    throw new UsageError(`--shard ${text}: there is no shard ${index} of ${of}; ${expected}`);
+  }
+  return { index, of };
+}
+
+/** The objects of shard i/n of a scene of `count` objects: index ≡ i − 1 (mod n), ascending. */
+export function shardIndices(choice: ShardChoice, count: number): number[] {
+  const indices: number[] = [];
+  for (let k = choice.index - 1; k < count; k += choice.of) indices.push(k);
+  return indices;
+}
+
+/**
+ * The scene's fingerprint: SHA-256 (first 128 bits, hex) of the prepared scene (every setting
+ * and every design as opened, with its history) and its designs' materials. Two runs of one
+ * scene file, or of files that mean the same scene, have the same fingerprint.
+ */
+export function sceneFingerprint(prepared: PreparedScene): string {
+  const text = JSON.stringify({ scene: prepared.scene, kinds: prepared.kinds });
+  return createHash('sha256').update(text).digest('hex').slice(0, 32);
+}
+
+/** The record a shard's output carries. */
+export function shardRecord(prepared: PreparedScene, choice: ShardChoice): ShardRecord {
+  return {
+    index: choice.index,
+    of: choice.of,
+    scene: sceneFingerprint(prepared),
+    seed: prepared.scene.seed,
+    count: prepared.scene.count,
+  };
+}
