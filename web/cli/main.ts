@@ -14,6 +14,7 @@ import { statsCommand } from './stats-command.js';
 import { landCommand } from './land-command.js';
 import { followCommand } from './follow-command.js';
 import { sceneCommand } from './scene-command.js';
+import { mergeCommand } from './merge-command.js';
 
 const USAGE = `usage: hedgehog <command> [options]
   preset NAME [-o design.json]          a preset's design (--list lists them)
@@ -27,8 +28,11 @@ const USAGE = `usage: hedgehog <command> [options]
   stats design.json                     the fall's motion statistics
   ensemble design.json [--count 32] [--seed 1] [--tilt 10] [--spin 0] [--throw 0]
                                         falls from perturbed starts
-  scene scene.json [-o out.glb|out.json|out.csv] [--threads N]
-                                        many bodies falling together (a scene file)
+  scene scene.json [-o out.glb|out.json|out.csv|out.usda|out.usdz] [--threads N]
+       [--shard i/n]                    many bodies falling together (a scene file);
+                                        --shard: the objects i-1, i-1+n, … only
+  merge PART… -o out.json|out.usda|out.glb
+                                        the shards of one scene joined
   land design.json --at X,Z [--time T] [--free tilt,spin,throw,wind-seed] [--tol 0.02]
        [-o out.json]                    a start that lands there (one params entry)
   follow design.json --path target.csv [-o out.json]
@@ -51,6 +55,7 @@ const COMMANDS = {
   land: landCommand,
   follow: followCommand,
   scene: sceneCommand,
+  merge: mergeCommand,
 } as const;
 
 function isBadInput(error: unknown): boolean {

@@ -60,3 +60,76 @@ export function shardRecord(prepared: PreparedScene, choice: ShardChoice): Shard
     count: prepared.scene.count,
   };
 }
+
+/** A shard output given to merge: where it is and the record it carries. */
+export interface ShardPart {
+  path: string;
+  record: ShardRecord;
+}
+
+const ONE_SCENE = 'merge joins the shards of one scene and seed';
+
+/** Whether `value` is a shard's record (as the outputs write it). */
+export function isShardRecord(value: unknown): value is ShardRecord {
+  const r = value as Record<string, unknown> | null;
+  const whole = (x: unknown) => typeof x === 'number' && Number.isInteger(x) && x >= 0;
+  return (
+    typeof r === 'object' &&
+    r !== null &&
+    whole(r.index) &&
+    whole(r.of) &&
+    whole(r.count) &&
+    whole(r.seed) &&
+    typeof r.scene === 'string' &&
+    (r.index as number) >= 1 &&
+    (r.index as number) <= (r.of as number) &&
+    (r.of as number) <= (r.count as number)
+  );
+}
+
+/**
+ * The parts in shard order, 1 … n: refused (a UsageError naming the files) where they are of
+ * different scenes, seeds or splits, where a shard is given twice or one is missing.
+ */
+export function orderShards(parts: readonly ShardPart[]): ShardPart[] {
+  const [first] = parts;
+  const a = first.record;
+  for (const part of parts.slice(1)) {
+    const b = part.record;
+    if (b.seed !== a.seed) {
+      throw new UsageError(
+        `${part.path}: a shard of seed ${b.seed}, but ${first.path} is of seed ${a.seed}; ${ONE_SCENE}`,
+      );
+    }
+    if (b.scene !== a.scene || b.count !== a.count) {
+      throw new UsageError(
+        `${part.path}: a shard of another scene than ${first.path} (scene ${b.scene}, not ${a.scene}); ${ONE_SCENE}`,
+      );
+    }
+    if (b.of !== a.of) {
+      throw new UsageError(
+        `${part.path}: shard ${b.index}/${b.of}, but ${first.path} is shard ${a.index}/${a.of}; merge joins the shards of one split`,
+      );
+    }
+  }
+  const byIndex = new Map<number, ShardPart>();
+  for (const part of parts) {
+    const seen = byIndex.get(part.record.index);
+    if (seen) {
+      throw new UsageError(
+        `${seen.path} and ${part.path} are both shard ${part.record.index}/${a.of}`,
+      );
+    }
+    byIndex.set(part.record.index, part);
+  }
+  const missing: string[] = [];
+  for (let i = 1; i <= a.of; i++) if (!byIndex.has(i)) missing.push(`${i}/${a.of}`);
+  if (missing.length > 0) {
+    const given = [...byIndex.keys()].sort((x, y) => x - y).map((i) => `${i}/${a.of}`);
+    const shown = missing.length > 10 ? [...missing.slice(0, 10), '…'] : missing;
+    throw new UsageError(
+      `shard${missing.length > 1 ? 's' : ''} ${shown.join(', ')} missing (given: ${given.join(', ')})`,
+    );
+  }
+  return Array.from({ length: a.of }, (_, i) => byIndex.get(i + 1)!);
+}

@@ -84,7 +84,9 @@ export function sceneToGlb(
     name: d.name,
     primitives: [buffer.addMesh(d.mesh ?? placeholderMesh(), j)],
   }));
-  const materials = designs.map((d, j) => bodyMaterial(d.name, DESIGN_COLOURS[j % DESIGN_COLOURS.length]));
+  const materials = designs.map((d, j) =>
+    bodyMaterial(d.name, DESIGN_COLOURS[j % DESIGN_COLOURS.length]),
+  );
   const nodes: Record<string, unknown>[] = [];
   const samplers: Record<string, unknown>[] = [];
   const channels: Record<string, unknown>[] = [];

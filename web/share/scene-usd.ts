@@ -91,9 +91,9 @@ export function prototypePrimName(j: number, name: string): string {
   return word ? `design_${j + 1}_${word}` : `design_${j + 1}`;
 }
 
-/** The layer's opening: `#usda 1.0` and its metadata, `extra` lines among them (sorted). */
-export function layerHeader(stage: StageMetadata, extra: readonly string[] = []): string {
-  const lines = [
+/** The stage metadata lines of a scene's layer (without its customLayerData). */
+function metadataLines(stage: StageMetadata): string[] {
+  return [
     `defaultPrim = "Scene"`,
     `doc = ${usdString(`Hedgehog scene "${stage.name}"`)}`,
     `endTimeCode = ${double(stage.duration * stage.fps)}`,
@@ -102,19 +102,58 @@ export function layerHeader(stage: StageMetadata, extra: readonly string[] = [])
     `startTimeCode = 0`,
     `timeCodesPerSecond = ${double(stage.fps)}`,
     `upAxis = "Y"`,
-    ...extra,
-  ].sort();
-  const data = Object.entries(stage.layerData ?? {});
-  if (data.length > 0) {
-    const entries = data.map(([key, value]) => {
+  ];
+}
+
+/** `#usda 1.0` and the layer's metadata: its customLayerData, then `lines` sorted. */
+function composeHeader(lines: readonly string[], data: LayerData | undefined): string {
+  const all = [...lines].sort();
+  const entries = Object.entries(data ?? {});
+  if (entries.length > 0) {
+    const items = entries.map(([key, value]) => {
       if (!/^[A-Za-z_][A-Za-z0-9_]*$/.test(key)) throw new Error(`USD: layer data key ${key}`);
       return typeof value === 'string'
         ? `        string ${key} = ${usdString(value)}\n`
         : `        int ${key} = ${value}\n`;
     });
-    lines.unshift(`customLayerData = {\n${entries.join('')}    }`);
+    all.unshift(`customLayerData = {\n${items.join('')}    }`);
   }
-  return `#usda 1.0\n(\n${lines.map((l) => `    ${l}\n`).join('')})\n\n`;
+  return `#usda 1.0\n(\n${all.map((l) => `    ${l}\n`).join('')})\n\n`;
+}
+
+/** The layer's opening: `#usda 1.0` and its metadata. */
+export function layerHeader(stage: StageMetadata): string {
+  return composeHeader(metadataLines(stage), stage.layerData);
+}
+
+/** A layer's metadata as layerHeader writes it: its lines, and its customLayerData. */
+export interface LayerHeader {
+  lines: string[];
+  data: Record<string, string | number>;
+}
+
+/** The metadata at the start of a layer written by layerHeader; null where there is none. */
+export function parseLayerHeader(text: string): LayerHeader | null {
+  const block = /^#usda 1\.0\n\(\n([\s\S]*?)\n\)\n/.exec(text);
+  if (!block) return null;
+  const lines: string[] = [];
+  const data: Record<string, string | number> = {};
+  const body = block[1].split('\n');
+  for (let i = 0; i < body.length; i++) {
+    const line = body[i];
+    if (line === '    customLayerData = {') {
+      for (i++; i < body.length && body[i] !== '    }'; i++) {
+        const item = /^ {8}(string|int) ([A-Za-z_][A-Za-z0-9_]*) = (.*)$/.exec(body[i]);
+        if (!item) return null;
+        data[item[2]] = item[1] === 'int' ? Number(item[3]) : JSON.parse(item[3]);
+      }
+    } else if (/^ {4}\S/.test(line)) {
+      lines.push(line.slice(4));
+    } else {
+      return null;
+    }
+  }
+  return { lines, data };
 }
 
 /** A Mesh prim's body (points, faces, extent, colour), at `indent`. */
@@ -243,13 +282,19 @@ export function* sceneUsdaChunks(stage: SceneUsdStage): Generator<string> {
 }
 
 /**
- * A root layer over other layers (the shards of a scene): the stage metadata and its
- * sublayers by asset path (relative to the root layer's folder), strongest first.
+ * A root layer over other layers (the shards of a scene): `lines` (a shard's metadata, as
+ * parseLayerHeader reads it), `data` as its customLayerData and the sublayers by asset path
+ * (relative to the root layer's folder), strongest first.
  */
-export function rootLayer(stage: StageMetadata, sublayers: readonly string[]): string {
+export function rootLayer(
+  lines: readonly string[],
+  data: LayerData,
+  sublayers: readonly string[],
+): string {
   const paths = sublayers.map((path) => {
     if (path.includes('@')) throw new Error(`USD: a sublayer path with "@": ${path}`);
     return `        @${path}@`;
   });
-  return layerHeader(stage, [`subLayers = [\n${paths.join(',\n')}\n    ]`]);
+  const own = lines.filter((line) => !line.startsWith('subLayers'));
+  return composeHeader([...own, `subLayers = [\n${paths.join(',\n')}\n    ]`], data);
 }
