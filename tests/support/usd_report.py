@@ -40,6 +40,13 @@ def report(stage_path, result_path, package):
         "objects": [],
         "set": stage.GetPrimAtPath("/Scene/Set").IsValid(),
     }
+    if out["set"]:
+        set_mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/Scene/Set"))
+        out["setMesh"] = {
+            "points": len(set_mesh.GetPointsAttr().Get()),
+            "faces": len(set_mesh.GetFaceVertexCountsAttr().Get()),
+            "extent": [[round(v, 6) for v in e] for e in set_mesh.GetExtentAttr().Get()],
+        }
     for proto in stage.GetPrimAtPath("/Scene/Prototypes").GetChildren():
         mesh = UsdGeom.Mesh(proto.GetChild("mesh"))
         out["prototypeMeshes"].append(

@@ -191,7 +191,7 @@ describe('bad input', () => {
     }
     const ext = hedgehog('scene', file('scene.json'), '-o', file('t.txt'));
     expect(ext.status).toBe(2);
-    expect(ext.stderr).toContain('.json, .csv or .glb');
+    expect(ext.stderr).toContain('.json, .csv, .glb, .usda or .usdz');
     expect(existsSync(file('t.json')) || existsSync(file('t.txt'))).toBe(false);
   });
 

@@ -18,7 +18,6 @@ import type { GlbFile } from '../share/scene-gltf-merge.js';
 import { parseLayerHeader, rootLayer } from '../share/scene-usd.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
 import { LineReader } from './line-reader.js';
-import type { OutputFile } from './output-file.js';
 import { withOutput } from './output-file.js';
 import { outputFormat } from './scene-command.js';
 import type { ShardPart } from './shard.js';

@@ -29,13 +29,12 @@ export function readGlb(bytes: Uint8Array): GlbFile {
   } catch {
     throw new Error('its JSON chunk is not JSON');
   }
-  let at = 20 + jsonLength;
+  const at = 20 + jsonLength;
   let bin: Uint8Array = new Uint8Array(0);
   if (at + 8 <= bytes.length && view.getUint32(at + 4, true) === 0x004e4942) {
     const length = view.getUint32(at, true);
     if (at + 8 + length > bytes.length) throw new Error('truncated binary chunk');
     bin = bytes.subarray(at + 8, at + 8 + length);
-    at += 8 + length;
   }
   return { json, bin };
 }
@@ -123,7 +122,8 @@ export function mergeSceneGlbs(shards: readonly GlbFile[], count: number): Uint8
     }
     nodes.push(node);
   }
-  const { extras: _extras, ...asset } = first.asset;
+  const asset = { ...first.asset };
+  delete asset.extras;
   return out.toGlb({
     asset,
     scene: 0,
