@@ -14,7 +14,12 @@ import { motionStats } from '../design/stats.js';
 import { PRESET_NAMES } from '../engine/preset-library.js';
 import { Playback } from '../preview/playback.js';
 import { transportBar } from '../preview/playback-controls.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
+import {
+  sceneResultCsv,
+  sceneResultGlb,
+  sceneResultJson,
+  sceneResultUsdaChunks,
+} from '../scene/outputs.js';
 import type { SceneRun } from '../scene/run.js';
 import type { SceneFile, SceneFileDesign } from '../scene/scene-document.js';
 import { SceneDocument, sceneFileJson, withValue } from '../scene/scene-document.js';
@@ -22,6 +27,7 @@ import { openedDesignFiles } from '../scene/design-files.js';
 import type { DesignFiles } from '../scene/validate.js';
 import { parseScene } from '../scene/validate.js';
 import { originFingerprint } from '../share/link.js';
+import { usdzEntryName, usdzPackage } from '../share/usdz.js';
 import {
   decodeSceneLink,
   encodeSceneLink,
@@ -442,13 +448,21 @@ export class SceneMode {
     return (await this.simulate()) ? this.run : null;
   }
 
-  async exportScene(kind: 'glb' | 'json' | 'csv'): Promise<void> {
+  async exportScene(kind: 'glb' | 'json' | 'csv' | 'usda' | 'usdz'): Promise<void> {
     const run = await this.currentRun();
     if (!run) return;
     const stem = fileStem(this.doc.committed.name, 'scene');
     try {
       if (kind === 'glb') download(`${stem}.glb`, sceneResultGlb(run), 'model/gltf-binary');
-      else if (kind === 'json')
+      else if (kind === 'usda')
+        download(
+          `${stem}.usda`,
+          new Blob([...sceneResultUsdaChunks(run)], { type: 'model/vnd.usda' }),
+        );
+      else if (kind === 'usdz') {
+        const layer = new TextEncoder().encode([...sceneResultUsdaChunks(run)].join(''));
+        download(`${stem}.usdz`, usdzPackage(usdzEntryName(stem), layer), 'model/vnd.usdz+zip');
+      } else if (kind === 'json')
         download(`${stem}.scene-result.json`, sceneResultJson(run), 'application/json');
       else download(`${stem}.csv`, sceneResultCsv(run), 'text/csv');
     } catch (error) {
@@ -640,6 +654,18 @@ export class SceneMode {
         'Export scene (.glb)',
         'Every body animated, one node per object',
         () => void this.exportScene('glb'),
+      ),
+      item(
+        'scene-export-usdz',
+        'Export scene (.usdz)',
+        'Every body animated as USD (Houdini, Maya, Omniverse, Unreal): an Xform per object, a prototype per design',
+        () => void this.exportScene('usdz'),
+      ),
+      item(
+        'scene-export-usda',
+        'Export scene (.usda)',
+        'The same USD stage as text',
+        () => void this.exportScene('usda'),
       ),
       item(
         'scene-export-json',
