@@ -157,8 +157,8 @@ async function scenePlayFps(
 ): Promise<{ fps: number; simulateMs: number; drawCalls: number }> {
   const page = await openLeaf(browser, url);
   await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
-  await page.click('#scene-toggle');
-  await page.click('#scene-add-current');
+  await page.click('#scene-toggle'); // first use: the open design is the scene's
+  await page.waitForFunction(() => window.__hedgehogScene!.state().designs === 1);
   await page.fill('#scene-count', String(SCENE_BODIES));
   await page.press('#scene-count', 'Enter');
   await page.waitForFunction(

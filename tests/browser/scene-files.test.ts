@@ -52,8 +52,7 @@ describe('scene files and links', () => {
     const designText = JSON.stringify({ ...design, name: 'dropped card' });
 
     // A scene file with its designs inline, dropped: it opens as the scene, in scene mode.
-    await page.click('#scene-toggle');
-    await page.click('#scene-add-current');
+    await page.click('#scene-toggle'); // first use: the open design is the scene's
     await simulated(page, 40);
     const saved = JSON.parse(await downloaded(page, '#scene-save')) as Record<string, unknown>;
     await page.click('#scene-toggle'); // the mode off: the drop turns it on
@@ -157,8 +156,8 @@ describe('scene files and links', () => {
     // One edit of the design first, so that the link carries a history.
     const sample = await sampleNear(page, 'force', 0.5, 0.4);
     await drag(page, sample, 0, -40);
-    await page.click('#scene-toggle');
-    await page.click('#scene-add-current');
+    await page.click('#scene-toggle'); // first use: the open design is the scene's
+    await page.waitForFunction(() => window.__hedgehogScene!.state().designs === 1);
     await page.selectOption('#scene-add-preset', 'paper');
     await page.waitForFunction(() => window.__hedgehogScene!.state().designs === 2);
     await page.selectOption('#scene-emitter-shape', 'disk');

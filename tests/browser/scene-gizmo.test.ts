@@ -49,8 +49,7 @@ async function dragHandle(
 describe('scene emitter gizmo: disk and point', () => {
   it('switches to a disk, sizes it by its rim handle and moves a point, one undo step each', async () => {
     const { page, errors } = await openEditor(browser(), `${url()}?preset=leaf`);
-    await page.click('#scene-toggle');
-    await page.click('#scene-add-current');
+    await page.click('#scene-toggle'); // first use: the open design is the scene's
     await simulated(page, 40);
     const box = await emitterOf(page);
     expect(box.shape).toBe('box');

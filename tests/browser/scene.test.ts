@@ -28,8 +28,7 @@ function glbJson(glb: Buffer): {
 describe('scene mode', () => {
   it('builds, simulates, plays and exports a scene with the mouse', async () => {
     const { page, errors } = await openEditor(browser(), `${url()}?preset=leaf`);
-    await page.click('#scene-toggle');
-    await page.click('#scene-add-current');
+    await page.click('#scene-toggle'); // first use: the open design is the scene's
     await simulated(page, 40);
     let s = await state(page);
     expect(s.designs).toBe(1);
@@ -90,7 +89,8 @@ describe('scene mode', () => {
     expect(clicked).toBe(true);
     expect(await page.textContent('#scene-selection')).toMatch(/descent.*m\/s/);
     await page.evaluate(() => window.__hedgehogScene!.seek(2.5));
-    await page.click('#message-close');
+    // The refused count's message, where it has not gone by itself yet (12 s on a busy machine).
+    if (await page.isVisible('#message-close')) await page.click('#message-close');
     await page.click('#scene-frame');
     await page.evaluate(() => {
       const hook = window.__hedgehogScene!;
@@ -156,8 +156,7 @@ describe('scene mode', () => {
 
   it('saves, opens and autosaves scene files; a bad file is refused with the scene kept', async () => {
     const { page, errors } = await openEditor(browser(), `${url()}?preset=paper`);
-    await page.click('#scene-toggle');
-    await page.click('#scene-add-current');
+    await page.click('#scene-toggle'); // first use: the open design is the scene's
     await simulated(page, 40);
     await page.fill('#scene-count', '12');
     await page.press('#scene-count', 'Enter');

@@ -116,6 +116,8 @@ export class SceneMode {
   private readonly toggle: HTMLButtonElement;
   private readonly transport: HTMLElement;
   private lastTick = 0;
+  /** Whether the first use's design is on its way (so that a second toggle adds none). */
+  private startingWithCurrent = false;
 
   constructor(
     private readonly app: App,
@@ -207,8 +209,10 @@ export class SceneMode {
     if (on) {
       this.app.playback.playing = false;
       this.view.view.markDirty();
-      if (this.doc.file.designs.length > 0 && this.runFile !== this.doc.committed)
-        void this.simulate();
+      // First use: a scene without designs starts with the design open in the editor (the
+      // default settings: 40 bodies from a box over the ground), simulated and played.
+      if (this.doc.file.designs.length === 0) void this.startWithCurrent();
+      else if (this.runFile !== this.doc.committed) void this.simulate();
     } else {
       this.playback.playing = false;
       this.app.preview.view.markDirty();
@@ -252,6 +256,16 @@ export class SceneMode {
     } else if (file.designs.length === 0) {
       this.pool.cancel();
       this.showRun(null, file);
+    }
+  }
+
+  private async startWithCurrent(): Promise<void> {
+    if (this.startingWithCurrent) return;
+    this.startingWithCurrent = true;
+    try {
+      if (this.doc.file.designs.length === 0) await this.addCurrent();
+    } finally {
+      this.startingWithCurrent = false;
     }
   }
 
