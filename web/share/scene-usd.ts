@@ -239,7 +239,9 @@ function objectPrim(object: SceneUsdObject, stage: SceneUsdStage, prototypes: st
   );
   const orient = frames.map((f, k) => {
     const [x, y, z, w] = f.orientation;
-    return `${at}${double(codes[k])}: (${[w, x, y, z].map(float).join(', ')}),\n`;
+    // The JSON's digits (USD rounds them to float): a third of the time of the shortest
+    // float digits, for a fifth more text.
+    return `${at}${double(codes[k])}: (${double(w)}, ${double(x)}, ${double(y)}, ${double(z)}),\n`;
   });
   const s = float(object.scale);
   const first = double(codes[0]);
