@@ -18,6 +18,19 @@ export function readInput(path: string, what: string): string {
   }
 }
 
+/** The output's format from its extension (the first of `formats` where there is no -o). */
+export function outputFormat<F extends string>(out: string | undefined, formats: readonly F[]): F {
+  if (out === undefined) return formats[0];
+  const ext = /\.([A-Za-z]+)$/.exec(out)?.[1]?.toLowerCase();
+  const format = formats.find((f) => f === ext);
+  if (!format) {
+    const names = formats.map((f) => `.${f}`);
+    const list = `${names.slice(0, -1).join(', ')} or ${names[names.length - 1]}`;
+    throw new UsageError(`-o ${out}: the output must end in ${list}`);
+  }
+  return format;
+}
+
 /** Writes to `path`, or to stdout where path is undefined. */
 export function writeOutput(path: string | undefined, data: string | Uint8Array): void {
   if (path === undefined) {

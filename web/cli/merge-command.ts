@@ -17,9 +17,9 @@ import { mergeSceneGlbs, readGlb } from '../share/scene-gltf-merge.js';
 import type { GlbFile } from '../share/scene-gltf-merge.js';
 import { parseLayerHeader, rootLayer } from '../share/scene-usd.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
+import { outputFormat } from './io.js';
 import { LineReader } from './line-reader.js';
 import { withOutput } from './output-file.js';
-import { outputFormat } from './scene-command.js';
 import type { ShardPart } from './shard.js';
 import { isShardRecord, orderShards, shardIndices } from './shard.js';
 

@@ -24,7 +24,7 @@ import { parseSceneText } from '../scene/validate.js';
 import type { DesignFiles } from '../scene/validate.js';
 import { usdzEntryName } from '../share/usdz.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
-import { publicAssets, readInput } from './io.js';
+import { outputFormat, publicAssets, readInput } from './io.js';
 import type { OutputFile } from './output-file.js';
 import { withOutput } from './output-file.js';
 import { writeUsdz } from './usdz-file.js';
@@ -38,19 +38,6 @@ const USAGE =
 const FORMATS = ['json', 'csv', 'glb', 'usda', 'usdz'] as const;
 type Format = (typeof FORMATS)[number];
 const SHARD_FORMATS: readonly Format[] = ['json', 'usda', 'glb'];
-
-/** The output's format from its extension (JSON where there is no -o). */
-export function outputFormat<F extends string>(out: string | undefined, formats: readonly F[]): F {
-  if (out === undefined) return formats[0];
-  const ext = /\.([A-Za-z]+)$/.exec(out)?.[1]?.toLowerCase();
-  const format = formats.find((f) => f === ext);
-  if (!format) {
-    const names = formats.map((f) => `.${f}`);
-    const list = `${names.slice(0, -1).join(', ')} or ${names[names.length - 1]}`;
-    throw new UsageError(`-o ${out}: the output must end in ${list}`);
-  }
-  return format;
-}
 
 /** Most worker threads one run starts. */
 export const MAX_THREADS = 256;
