@@ -13,7 +13,7 @@ import { basename, dirname, resolve } from 'node:path';
 import type { HedgehogCore } from '../core/core.js';
 import type { ShardRecord } from '../scene/outputs.js';
 import {
-  sceneResultCsv,
+  sceneResultCsvChunks,
   sceneResultGlb,
   sceneResultJsonChunks,
   sceneResultUsdaChunks,
@@ -89,7 +89,7 @@ function writeRun(
       for (const chunk of sceneResultJsonChunks(run, shard)) output.write(chunk);
       return;
     case 'csv':
-      output.write(sceneResultCsv(run));
+      for (const chunk of sceneResultCsvChunks(run)) output.write(chunk);
       return;
     case 'glb':
       output.write(sceneResultGlb(run, shard));

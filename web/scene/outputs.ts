@@ -100,18 +100,23 @@ export function sceneResultJson(run: SceneRun, shard?: ShardRecord): string {
 /** The CSV header: `object,scene_t,` then the trajectory's columns. */
 export const SCENE_CSV_HEADER = `object,scene_t,${TRAJECTORY_CSV_HEADER}`;
 
-/** The CSV: one row per frame, objects in order, each with its number and the scene time. */
-export function sceneResultCsv(run: SceneRun): string {
-  const lines = [SCENE_CSV_HEADER];
+/** The CSV in chunks: the header, then one object's rows each. */
+export function* sceneResultCsvChunks(run: SceneRun): Generator<string> {
+  yield `${SCENE_CSV_HEADER}\n`;
   for (const { draw, trajectory } of run.objects) {
     const rows = trajectoryToCsv(trajectory)
       .split('\n')
       .slice(1, 1 + trajectory.frames.length);
-    trajectory.frames.forEach((frame, i) => {
-      lines.push(`${draw.index},${jsonNumber(draw.release + frame.t)},${rows[i]}`);
-    });
+    const lines = trajectory.frames.map(
+      (frame, i) => `${draw.index},${jsonNumber(draw.release + frame.t)},${rows[i]}\n`,
+    );
+    yield lines.join('');
   }
-  return lines.join('\n') + '\n';
+}
+
+/** The CSV: one row per frame, objects in order, each with its number and the scene time. */
+export function sceneResultCsv(run: SceneRun): string {
+  return [...sceneResultCsvChunks(run)].join('');
 }
 
 /** The .glb: one node per object sharing its design's mesh (share/scene-gltf.ts). */
