@@ -4,7 +4,14 @@
 // `hedgehog stats`, `hedgehog ensemble` and the editor's readout. docs/stats.md gives every
 // definition and the reasons for the regime rule's thresholds.
 import type { Frame, Trajectory, TrajectoryEnd } from './trajectory.js';
+import { flowNumbers } from './flow-regime.js';
 import type { Design, Quat, Vec3 } from './types.js';
+
+/** What the flow numbers need of a design (flow-regime.ts). */
+export interface FlowKeys {
+  body: Pick<Design['body'], 'mass' | 'inertia'>;
+  air: Pick<Design['air'], 'density'>;
+}
 
 export type Regime = 'steady' | 'flutter' | 'tumble' | 'autorotate' | 'chaotic';
 
@@ -39,6 +46,12 @@ export interface MotionStats {
   turns: number;
   landing: Landing | null;
   regime: Regime;
+  /** U L / ν with U the mean speed along the path (flow-regime.ts); null without a body. */
+  reynolds: number | null;
+  /** I* = I_min / (ρ_f L⁵) (flow-regime.ts); null without a body. */
+  inertia_ratio: number | null;
+  /** Where Re or I* leave the range the laws were checked over; null inside it. */
+  model_note: string | null;
 }
 
 /** Swings are counted after this settling time (formats.md), s. */
@@ -225,7 +238,7 @@ export function classify(r: RegimeInputs): Regime {
  */
 export function motionStats(
   trajectory: Pick<Trajectory, 'end' | 'frames'>,
-  design?: Pick<Design, 'initial'>,
+  design?: Pick<Design, 'initial'> & Partial<FlowKeys>,
 ): MotionStats {
   const frames = trajectory.frames.filter(isFiniteFrame);
   const end = trajectory.end;
@@ -243,6 +256,9 @@ export function motionStats(
       turns: 0,
       landing: null,
       regime: 'chaotic',
+      reynolds: null,
+      inertia_ratio: null,
+      model_note: null,
     };
   }
   const first = frames[0];
@@ -254,13 +270,19 @@ export function motionStats(
 
   let lateralMax = 0;
   let lateralPath = 0;
+  let path = 0;
   frames.forEach((f, i) => {
     lateralMax = Math.max(lateralMax, Math.hypot(f.position[0] - sx, f.position[2] - sz));
     if (i > 0) {
       const p = frames[i - 1].position;
       lateralPath += Math.hypot(f.position[0] - p[0], f.position[2] - p[2]);
+      path += Math.hypot(f.position[0] - p[0], f.position[1] - p[1], f.position[2] - p[2]);
     }
   });
+  const flow =
+    design?.body && design.air && duration > 0
+      ? flowNumbers(path / duration, design.body, design.air)
+      : null;
 
   const ts = frames.map((f) => f.t);
   const rows = frames.map((f) => verticalRow(f.orientation));
@@ -318,5 +340,8 @@ export function motionStats(
     turns,
     landing: end === 'ground' ? { x: last.position[0], z: last.position[2], t: last.t } : null,
     regime,
+    reynolds: flow?.reynolds ?? null,
+    inertia_ratio: flow?.inertia_ratio ?? null,
+    model_note: flow?.model_note ?? null,
   };
 }

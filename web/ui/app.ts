@@ -359,7 +359,7 @@ export class App {
     this.panels.torque.setArrows(snapshot.arrows.torque);
     const trajectory = snapshot.trajectory;
     this.playback.setTrajectory(trajectory.frameCount, trajectory.fps);
-    this.stats.update(trajectory);
+    this.stats.update(trajectory, snapshot.params);
     this.preview.setWind(designWind(snapshot.params.air, snapshot.params.sim.start));
     this.preview.setTrajectory(trajectory, this.playback.frame);
     for (const panel of Object.values(this.panels)) {

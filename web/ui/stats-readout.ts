@@ -2,7 +2,8 @@
 // same function as `hedgehog stats`): descent speed, sideways travel, swings, tilt, spin and
 // the regime, refreshed with every trajectory the worker sends (previews included).
 import { motionStats } from '../design/stats.js';
-import type { MotionStats } from '../design/stats.js';
+import type { FlowKeys, MotionStats } from '../design/stats.js';
+import type { Design } from '../design/types.js';
 import { framesFromFlat } from '../design/trajectory.js';
 import type { PackedTrajectory } from '../worker/protocol.js';
 
@@ -49,11 +50,25 @@ const ITEMS: { key: string; label: string; title: string; show: (s: MotionStats)
     title: 'steady, flutter, tumble, autorotate or chaotic (docs/stats.md)',
     show: (s) => s.regime,
   },
+  {
+    key: 'reynolds',
+    label: 'Re',
+    title: 'Reynolds number of the fall: mean path speed × size / kinematic viscosity',
+    show: (s) => (s.reynolds === null ? '–' : s.reynolds.toPrecision(2)),
+  },
+  {
+    key: 'inertia',
+    label: 'I*',
+    title: "Dimensionless moment of inertia (a disk's πσ / 64ρd, Field et al. 1997)",
+    show: (s) => (s.inertia_ratio === null ? '–' : s.inertia_ratio.toPrecision(2)),
+  },
 ];
 
 export class StatsReadout {
   readonly element: HTMLElement;
   private readonly values = new Map<string, HTMLElement>();
+  /** Where the fall leaves the range the model was checked over (hidden inside it). */
+  private readonly note: HTMLElement;
   /** The statistics shown last (null before the first trajectory). */
   stats: MotionStats | null = null;
 
@@ -74,15 +89,24 @@ export class StatsReadout {
       this.element.append(wrap);
       this.values.set(item.key, value);
     }
-    anchor.after(this.element);
+    this.note = document.createElement('p');
+    this.note.className = 'stats-model-note';
+    this.note.id = 'stats-model-note';
+    this.note.hidden = true;
+    anchor.after(this.element, this.note);
   }
 
-  /** Shows the statistics of a trajectory as the worker sends it. */
-  update(trajectory: PackedTrajectory): void {
+  /**
+   * Shows the statistics of a trajectory as the worker sends it, with the flow numbers of the
+   * body and air that made it; a note where they leave the range the model was checked over.
+   */
+  update(trajectory: PackedTrajectory, keys: FlowKeys & Pick<Design, 'initial'>): void {
     const frames = framesFromFlat(trajectory.frames, trajectory.frameCount);
-    const stats = motionStats({ end: trajectory.end, frames });
+    const stats = motionStats({ end: trajectory.end, frames }, keys);
     this.stats = stats;
     for (const item of ITEMS) this.values.get(item.key)!.textContent = item.show(stats);
     this.element.dataset.regime = stats.regime;
+    this.note.textContent = stats.model_note ?? '';
+    this.note.hidden = stats.model_note === null;
   }
 }
