@@ -98,6 +98,22 @@ export async function fullModelLeaf(core: HedgehogCore, leaf: Design): Promise<D
   return design;
 }
 
+/**
+ * The full-model leaf with the loads of rotation of a finite body an import gets
+ * (docs/physics.md): c_R with its finite-span and thickness factors at its aerodynamic
+ * centre, and the 16 surface panels of the rotation coupling.
+ */
+export async function finiteBodyLeaf(core: HedgehogCore, full: Design): Promise<Design> {
+  const mesh = await bodyMesh(core, publicAssets, full);
+  if (!mesh) throw new Error('bench: the leaf preset has no mesh');
+  const design = structuredClone(full);
+  const { lift, arm } = core.bodyRotationalLift(mesh, 'thin');
+  design.air.rotationalLift = lift;
+  design.air.rotationalLiftArm = arm;
+  design.air.surface = { panels: core.surfacePanels(mesh, 'thin'), oneSided: 0 };
+  return design;
+}
+
 export async function benchFigures(core: HedgehogCore): Promise<Record<string, unknown>> {
   const leaf = await buildPreset(core, publicAssets, 'leaf');
   const fields = designFields(core, leaf);
@@ -163,6 +179,16 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     20,
     1,
   );
+  const finite = await finiteBodyLeaf(core, full);
+  let finiteRun = 0;
+  const simulateFiniteMs = timeEach(
+    () => {
+      const design = structuredClone(finite);
+      design.force.coefficients[0][0] += 1e-12 * ++finiteRun;
+      return design;
+    },
+    (d) => simulateRaw(core, d, { contactVertices: vertices }),
+  );
   // `hedgehog ensemble leaf.json` with its defaults: 32 starts tilted by up to 10°.
   const ensembleMs = timeEach(freshLeaf, (design) =>
     runEnsemble(core, design, {
@@ -205,6 +231,7 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     simulate_exact_ms: round(simulateExactMs),
     simulate_full_ms: round(simulateFullMs),
     simulate_full_exact_ms: round(simulateFullExactMs),
+    simulate_finite_body_ms: round(simulateFiniteMs),
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
     ensemble_editor_ms: round(ensembleEditorMs),

@@ -3,12 +3,15 @@
 // the published laws were tested over. Part of the motion statistics (stats.ts), so that
 // `hedgehog stats` and the editor's readout say when a fall is beyond what the model knows.
 //
-//   L   = √(8 I_max / m): the body's size, the diameter of the disk of the same mass and
-//         largest moment of inertia (a disk's own diameter; 0.82 × the diagonal of a card)
-//   Re  = U L / ν, U the mean speed along the path, ν = μ / ρ_f with μ the dynamic viscosity
+//   the body's chord c and span b: those of the uniform elliptic plate of the same mass and
+//   the same two smallest principal moments I₁ ≤ I₂ (I = m (axis across)² / 16 for an
+//   ellipse of that diameter): c = 4 √(I₁/m), b = 4 √(I₂/m), both a disk's diameter d
+//   Re  = U c / ν, U the mean speed along the path, ν = μ / ρ_f with μ the dynamic viscosity
 //         of air (1.81e−5 Pa s) where ρ_f < 100 kg/m³, else of water (1.0e−3 Pa s)
-//   I*  = I_min / (ρ_f L⁵): for a disk, I_diameter / (ρ_f d⁵) = πσ / (64 ρ_f d), the I* of
-//         Field, Klaus, Moore & Nori (1997)
+//   I*  = I₁ / (ρ_f c⁴ b), the moment about the axis it tumbles about (the smallest) over the
+//         fluid's: for a disk I_diameter / (ρ_f d⁵) = πσ / (64 ρ_f d), the I* of Field, Klaus,
+//         Moore & Nori (1997); for a rectangular plate of chord l and thickness h,
+//         ρ_s h / (24.6 ρ_f l), APW's ρ_s h / (ρ_f l) over 24.6
 import { symmetricEigenvalues } from './inertia.js';
 import type { Design } from './types.js';
 
@@ -44,11 +47,12 @@ export function flowNumbers(
 ): FlowNumbers | null {
   const rho = air.density;
   if (!(rho > 0) || !(body.mass > 0)) return null;
-  const moments = symmetricEigenvalues(body.inertia);
-  const size = Math.sqrt((8 * moments[2]) / body.mass);
+  const [smallest, middle] = symmetricEigenvalues(body.inertia);
+  const chord = 4 * Math.sqrt(smallest / body.mass);
+  const span = 4 * Math.sqrt(middle / body.mass);
   const viscosity = rho < WATER_FROM_DENSITY ? AIR_VISCOSITY : WATER_VISCOSITY;
-  const reynolds = (pathSpeed * size * rho) / viscosity;
-  const inertiaRatio = moments[0] / (rho * size ** 5);
+  const reynolds = (pathSpeed * chord * rho) / viscosity;
+  const inertiaRatio = smallest / (rho * chord ** 4 * span);
   return { reynolds, inertia_ratio: inertiaRatio, model_note: rangeNote(reynolds, inertiaRatio) };
 }
 
