@@ -215,12 +215,6 @@ export async function main(): Promise<void> {
     color: COLORS[i % COLORS.length],
     points: disks.filter((x) => x.d === d).map((x) => [x.sigma, x.fall.descent]),
   }));
-  descentSeries.push({
-    label: '0.7 √(2mg/ρ1.17A)',
-    color: '#111',
-    line: true,
-    points: [0.005, 0.3].map((s) => [s, 0.7 * Math.sqrt((2 * s * 9.81) / (1.225 * 1.17))]),
-  });
   writeFileSync(
     join(images, 'validation-disks.svg'),
     logPlot(
@@ -228,6 +222,38 @@ export async function main(): Promise<void> {
       'σ (kg/m²)',
       'descent speed (m/s)',
       descentSeries,
+    ),
+  );
+  // The no-hover law: the mean speed along the path over the broadside speed, ≥ 0.7.
+  const ratioSeries: Series[] = sizes.map((d, i) => ({
+    label: `${d * 100} cm disk`,
+    color: COLORS[i % COLORS.length],
+    points: disks.filter((x) => x.d === d).map((x) => [x.sigma, x.fall.pathSpeed / x.vt]),
+  }));
+  ratioSeries.push({
+    label: 'cards (w 1–4 cm)',
+    color: COLORS[3],
+    points: cards.map((c) => [
+      c.sigma,
+      c.fall.pathSpeed / broadsideSpeed(c.fall.mass, 6 * c.w * c.w),
+    ]),
+  });
+  ratioSeries.push({
+    label: 'law: ≥ 0.7',
+    color: '#111',
+    line: true,
+    points: [
+      [0.005, 0.7],
+      [0.8, 0.7],
+    ],
+  });
+  writeFileSync(
+    join(images, 'validation-no-hover.svg'),
+    logPlot(
+      'No hover: path speed over √(2mg/(ρ·1.17·A))',
+      'σ (kg/m²)',
+      'path speed / broadside speed',
+      ratioSeries,
     ),
   );
   // Regime map: I* against Re, coloured by regime.

@@ -85,8 +85,9 @@ describe('falls of any shape: published laws, import defaults', () => {
     }, 180_000);
 
     // Open (docs/validation.md): a tumbling card's lift of rotation carries too much of its
-    // weight (tip-speed ratio Ωw/2U ≈ 1.2–1.9, autorotating plates ≈ 0.3–0.5): its path speed is 0.36–0.57 of the
-    // broadside speed. Passes while missed; must become `it` once it holds.
+    // weight (tip-speed ratio Ωw/2U ≈ 1.2–1.9, autorotating plates ≈ 0.3–0.5): its path
+    // speed is 0.36–0.57 of the broadside speed. Passes while missed; must become `it` once
+    // it holds.
     it.fails(
       'tumbling cards: no hover (path speed ≥ 0.7 × broadside): not met yet',
       () => {

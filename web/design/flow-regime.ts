@@ -22,7 +22,7 @@ const WATER_FROM_DENSITY = 100; // kg/m³
 
 /**
  * The ranges the laws were checked over (docs/validation.md: the disks, cards and plates of
- * tests/wasm/falls-any-shape.test.ts span Re ≈ 2·10² – 7·10³ and I* ≈ 4·10⁻³ – 4).
+ * tests/wasm/falls-any-shape.test.ts and scripts/validation.ts span Re ≈ 2·10² – 6·10³ and I* ≈ 4·10⁻³ – 3).
  */
 export const CHECKED_RANGE = {
   /** Below it viscous forces matter and a quasi-steady model does not hold. */
