@@ -15,45 +15,37 @@ void SurfacePanels::set(const double* rows, int n_rows, bool closed) {
     rx[count] = p[0], ry[count] = p[1], rz[count] = p[2];
     nx[count] = p[3] / a, ny[count] = p[4] / a, nz[count] = p[5] / a;
     area[count] = a;
+    // m = r x n: the torque arm of a force along n, and omega . m = (omega x r) . n.
+    mx[count] = ry[count] * nz[count] - rz[count] * ny[count];
+    my[count] = rz[count] * nx[count] - rx[count] * nz[count];
+    mz[count] = rx[count] * ny[count] - ry[count] * nx[count];
     ++count;
   }
 }
 
-namespace {
-// The windward stagnation pressure's load per (rho/2 a) for the air (ux, uy, uz) on a panel of
-// unit normal n, u_n |u_n| n, added with weight w into (fx, fy, fz). One-sided: only where
-// u.n < 0 (the outward normal meets the air).
-inline void stagnation_load(double ux, double uy, double uz, double nx, double ny, double nz,
-                            bool one_sided, double w, double& fx, double& fy, double& fz) {
-  const double un = ux * nx + uy * ny + uz * nz;
-  if (one_sided && un >= 0) return;
-  const double cn = w * un * std::abs(un);
-  fx += cn * nx;
-  fy += cn * ny;
-  fz += cn * nz;
-}
-}  // namespace
-
 void add_surface_coupling(const SurfacePanels& p, double rho, const Vec3& ub, const Vec3& omega,
                           Vec3& force, Vec3& torque) {
+  // Per panel the stagnation law is a scalar along n: with U = u_b . n and W = (omega x r) . n
+  // = omega . (r x n), the air meets the moving panel at U - W, and the coupling is
+  // a [(U - W)|U - W| - U|U| - (-W)|-W|] n, its torque the same times r x n (= m).
+  // One-sided panels feel each of the three terms only where its normal air speed is < 0.
   const double wx = omega[0], wy = omega[1], wz = omega[2];
   const double ux = ub[0], uy = ub[1], uz = ub[2];
   double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
   for (int k = 0; k < p.count; ++k) {
-    const double rx = p.rx[k], ry = p.ry[k], rz = p.rz[k];
-    // The panel's velocity omega x r; the air it meets, u_b - omega x r.
-    const double vx = wy * rz - wz * ry, vy = wz * rx - wx * rz, vz = wx * ry - wy * rx;
-    double gx = 0, gy = 0, gz = 0;
-    const double a = p.area[k];
     const double nx = p.nx[k], ny = p.ny[k], nz = p.nz[k];
-    const bool one = p.one_sided;
-    stagnation_load(ux - vx, uy - vy, uz - vz, nx, ny, nz, one, a, gx, gy, gz);
-    stagnation_load(ux, uy, uz, nx, ny, nz, one, -a, gx, gy, gz);
-    stagnation_load(-vx, -vy, -vz, nx, ny, nz, one, -a, gx, gy, gz);
-    fx += gx, fy += gy, fz += gz;
-    tx += ry * gz - rz * gy;
-    ty += rz * gx - rx * gz;
-    tz += rx * gy - ry * gx;
+    const double U = ux * nx + uy * ny + uz * nz;
+    const double W = wx * p.mx[k] + wy * p.my[k] + wz * p.mz[k];
+    const double moving = U - W;
+    double g;
+    if (p.one_sided) {
+      g = (moving < 0 ? -moving * moving : 0) - (U < 0 ? -U * U : 0) - (W > 0 ? -W * W : 0);
+    } else {
+      g = moving * std::abs(moving) - U * std::abs(U) + W * std::abs(W);
+    }
+    g *= p.area[k];
+    fx += g * nx, fy += g * ny, fz += g * nz;
+    tx += g * p.mx[k], ty += g * p.my[k], tz += g * p.mz[k];
   }
   const double q = 0.5 * rho;
   force += q * Vec3(fx, fy, fz);
