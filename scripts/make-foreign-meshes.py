@@ -1,5 +1,5 @@
 # Mesh files made by another tool, for the parser tests (tests/unit/foreign-meshes.test.ts,
-# tests/wasm/cli-import-foreign.test.ts): Blender's own primitives exported by Blender's own
+# tests/wasm/foreign-meshes-import.test.ts): Blender's own primitives exported by Blender's own
 # OBJ, STL (ASCII and binary) and glTF (.glb, .gltf) exporters, with their defaults where a
 # user would keep them, into tests/fixtures/blender/, and manifest.json beside them: what
 # Blender says of each file's mesh (triangles, bounding box in the file's axes and units,
@@ -9,7 +9,8 @@
 # Run (Blender 3.4, Debian's `blender` package; nothing of it is needed at test time):
 #   blender -b --factory-startup -P scripts/make-foreign-meshes.py
 #
-# The files are committed; run this again only to change them.
+# The files are committed; run this again only to change them (a run may reorder the UV
+# sphere's normals, Blender's exporters being multithreaded: the geometry is the same).
 
 # Blender 3.4's glTF exporter still uses numpy.bool, which numpy 1.24 removed.
 import numpy
