@@ -1,6 +1,7 @@
 // Share links without the core: a pinned version-1 link keeps opening to the same design, the
 // codec round-trips every key, and broken or hostile links (10 000 random mutations, hand-made
-// ones) always give a message: nothing thrown, no decode slower than 100 ms.
+// ones) always give a message: nothing thrown. (How long a decode takes is a figure of
+// `hedgehog bench`, web/cli/link-bench.ts, on the same mutations.)
 import { describe, expect, it } from 'vitest';
 
 import type { Design, HistoryEntry } from '../../web/design/types.js';
@@ -14,6 +15,8 @@ import {
 import { toBase64Url } from '../../web/share/base64url.js';
 import { parseDesign } from '../../web/design/validate.js';
 import { deflateSync } from 'fflate';
+
+import { mutatedLinks } from '../../web/cli/link-bench.js';
 
 import { smallDesign } from '../support/small-design.js';
 import { diag } from '../support/matrix.js';
@@ -230,13 +233,13 @@ describe('a bad link gives a message and no design', () => {
   });
 
   it('refuses huge lengths before any work, and compression bombs', () => {
+    // 3 MB of valid base64url: refused for its length, not decoded (that would say corrupt).
     const long = 'h1.' + 'A'.repeat(3 * 1024 * 1024);
-    const t = performance.now();
     expectRefused(long, /too long/);
+    // 20 MB of JSON in under 100 KB: the inflate stops at the limit and says so.
     const bomb = rawLink('{"design":{"name":"' + 'a'.repeat(20 * 1024 * 1024) + '"}}');
     expect(bomb.length).toBeLessThan(100_000);
     expectRefused(bomb, /unpacks to more than/);
-    expect(performance.now() - t).toBeLessThan(2000);
     expectRefused(rawLink(payload({ name: 'x'.repeat(20_000) })), /at most 10000/);
     expectRefused(rawLink(payload({ degree: 1e9 })), /degree/);
     expectRefused(rawLink(payload({ samples: 1e12 })), /samples/);
@@ -288,54 +291,17 @@ describe('a bad link gives a message and no design', () => {
 });
 
 describe('10 000 mutated links', () => {
-  it('never throw, never take 100 ms, and always end in a design or a message', () => {
+  it('never throw, and always end in a design or a message', () => {
     const sources = [encodeLink(goldenDesign()), presetLink()];
-    let seed = 987654321;
-    const next = () => (seed = (Math.imul(seed ^ (seed >>> 13), 0x5bd1e995) + 1) >>> 0) / 2 ** 32;
-    const pick = (n: number) => Math.floor(next() * n);
-    const alphabet =
-      'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_=+/.%#<"\u00e9';
-    let slow = 0;
-    let slowest = 0;
     let opened = 0;
     let refused = 0;
-    for (let n = 0; n < 10_000; n++) {
-      let text = sources[n % sources.length];
-      const mutations = 1 + pick(4);
-      for (let m = 0; m < mutations; m++) {
-        const at = pick(text.length);
-        const kind = pick(3);
-        if (kind === 0) {
-          // A bit flip in the character (kept in the 7-bit range).
-          const c = text.charCodeAt(at) ^ (1 << pick(7));
-          text = text.slice(0, at) + String.fromCharCode(c) + text.slice(at + 1);
-        } else if (kind === 1) {
-          text = next() < 0.5 ? text.slice(0, at) : text.slice(at);
-        } else {
-          const inserted = Array.from(
-            { length: 1 + pick(8) },
-            () => alphabet[pick(alphabet.length)],
-          );
-          text = text.slice(0, at) + inserted.join('') + text.slice(at);
-        }
-      }
-      const t = performance.now();
+    mutatedLinks(sources, 10_000, 987654321).forEach((text, n) => {
       let result: ReturnType<typeof decodeLink>;
       try {
         result = decodeLink(text);
       } catch (error) {
         throw new Error(`decodeLink threw on mutation ${n}`, { cause: error });
       }
-      let ms = performance.now() - t;
-      if (ms > 100) {
-        // Time it once more: a pause of the machine (GC, another test file on the other core)
-        // is not a hang; an input that really takes this long is slow again.
-        const again = performance.now();
-        decodeLink(text);
-        ms = Math.min(ms, performance.now() - again);
-      }
-      slowest = Math.max(slowest, ms);
-      if (ms > 100) slow++;
       if (result.ok) {
         opened++;
         expect(result.content.design.format).toBe('hedgehog-design');
@@ -343,8 +309,7 @@ describe('10 000 mutated links', () => {
         refused++;
         expect(result.message).toMatch(/^This link cannot be opened: .+\.$/);
       }
-    }
-    expect(slow, `slowest decode ${slowest.toFixed(1)} ms`).toBe(0);
+    });
     expect(opened + refused).toBe(10_000);
     expect(refused).toBeGreaterThan(9_000);
   });

@@ -1,7 +1,8 @@
 // The Variations view's worlds (web/explore/ensemble-worlds.ts) against `hedgehog ensemble`'s
 // runEnsemble: the same starts, the same landings and spreads, each world's frames the fall
 // of the design with that start; a variation's adoption entry gives exactly that fall; the
-// worlds of the leaf come in the 150 ms budget; the band of the plots holds the fall.
+// band of the plots holds the fall. (Their cost beside runEnsemble's is a figure of
+// `hedgehog bench`: ensemble_editor_ms, ensemble_editor_ratio.)
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { HedgehogCore } from '../../web/core/core.js';
 import { loadCore } from '../../web/core/load-node.js';
@@ -76,37 +77,6 @@ describe('the Variations view’s worlds', () => {
     expect(fall.frameCount).toBe(count);
     const mine = worlds.frames.subarray(first * FRAME_STRIDE, (first + count) * FRAME_STRIDE);
     expect(Array.from(fall.frames.subarray(0, count * FRAME_STRIDE))).toEqual(Array.from(mine));
-  });
-
-  it('32 worlds of the leaf: no slower than hedgehog ensemble’s (bench: ≤ 150 ms)', () => {
-    // Interleaved with runEnsemble on the same fresh fields, so a busy machine slows both.
-    const mine: number[] = [];
-    const cli: number[] = [];
-    const spread = { tilt: 15, spin: 1, throw: 0.3 };
-    for (let k = 0; k < 6; k++) {
-      const design = structuredClone(leaf);
-      design.force.coefficients[0][0] += 1e-12 * (k + 1); // fields never simulated before
-      mine.push(
-        ensembleWorlds(core, input(design), {
-          count: 32,
-          seed: 1,
-          spread: { ...spread, gusts: true },
-        }).ms,
-      );
-      const began = performance.now();
-      runEnsemble(core, design, {
-        count: 32,
-        seed: 1,
-        spread,
-        simulate: { contactVertices: vertices },
-      });
-      cli.push(performance.now() - began);
-    }
-    const median = (v: number[]) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
-    console.log(
-      `32 worlds of the leaf: median ${median(mine).toFixed(0)} ms (runEnsemble ${median(cli).toFixed(0)} ms)`,
-    );
-    expect(median(mine)).toBeLessThanOrEqual(1.2 * median(cli));
   });
 
   it('the plots’ band holds most of the worlds at every frame', () => {

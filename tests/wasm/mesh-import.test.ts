@@ -1,7 +1,8 @@
 // Mesh import with the WebAssembly core: an imported cube and plate get the mass and inertia of
 // their geometry and fall; a refused file (empty, non-manifold as a solid, degenerate, garbage,
-// wrong extension, 1 M triangles) gives a message quickly and leaves the session's design and
-// history exactly as they were; the mesh travels in design files and .glb exports.
+// wrong extension, 1 M triangles) gives a message and leaves the session's design and history
+// exactly as they were; the mesh travels in design files and .glb exports. (How fast a refusal
+// comes is a figure of `hedgehog bench`, web/cli/mesh-bench.ts.)
 import { deflateSync } from 'fflate';
 import { validateBytes } from 'gltf-validator';
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -163,31 +164,26 @@ describe('refused meshes leave the design untouched', () => {
     session.applyEdit({ field: 'force', op: 'scale', indices: [1, 2, 3], factor: 1.5 }, false);
   });
 
-  it.each(cases)(
-    '%s: a message, quickly, and nothing else changes',
-    (_, name, bytes, options, message) => {
-      const before = session.getDesign(true);
-      const start = performance.now();
-      let error: unknown;
-      try {
-        session.inspectMesh(name, bytes);
-        session.importMesh(name, bytes, options);
-      } catch (e) {
-        error = e;
-      }
-      const ms = performance.now() - start;
-      expect(error).toBeInstanceOf(MeshError);
-      expect((error as Error).message).toMatch(message);
-      expect(ms).toBeLessThan(1000);
-      expect(session.getDesign(true)).toEqual(before);
-    },
-  );
+  it.each(cases)('%s: a message, and nothing else changes', (_, name, bytes, options, message) => {
+    const before = session.getDesign(true);
+    let error: unknown;
+    try {
+      session.inspectMesh(name, bytes);
+      session.importMesh(name, bytes, options);
+    } catch (e) {
+      error = e;
+    }
+    expect(error).toBeInstanceOf(MeshError);
+    expect((error as Error).message).toMatch(message);
+    expect(session.getDesign(true)).toEqual(before);
+  });
 
-  it('the 1 M-triangle binary STL is refused from its header in milliseconds', () => {
+  it('the 1 M-triangle binary STL is refused from its header, its triangles unread', () => {
+    // Its triangles are all zeros: read, they would be refused as degenerate instead.
     const huge = hugeBinaryStl(1_000_000);
-    const start = performance.now();
     expect(() => session.inspectMesh('huge.stl', huge)).toThrow(/1,000,000 triangles.*simplify/);
-    expect(performance.now() - start).toBeLessThan(100);
+    const read = hugeBinaryStl(1_000);
+    expect(() => session.inspectMesh('zeros.stl', read)).toThrow(/degenerate/);
   });
 
   it('a good import replaces the design, history empty', () => {

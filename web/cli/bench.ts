@@ -16,6 +16,8 @@ import { ensembleWorlds } from '../explore/ensemble-worlds.js';
 import { simulateRaw } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
+import { linkBenchFigures } from './link-bench.js';
+import { meshBenchFigures } from './mesh-bench.js';
 import { sceneBenchFigures } from './scene-bench.js';
 import { steerBenchFigures } from '../steer/steer-bench.js';
 
@@ -183,6 +185,29 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     ),
   );
 
+  // The two side by side on the same fresh fields and the same spreads, interleaved so that a
+  // busy machine slows both alike: the worlds cost no more than runEnsemble's falls.
+  const pair = { mine: [] as number[], cli: [] as number[] };
+  const spread = { tilt: 15, spin: 1, throw: 0.3 };
+  for (let k = 0; k < 22; k++) {
+    const design = freshLeaf();
+    let start = performance.now();
+    ensembleWorlds(
+      core,
+      { design, contactVertices: vertices ?? null },
+      { count: 32, seed: 1, spread: { ...spread, gusts: true } },
+    );
+    if (k >= 2) pair.mine.push(performance.now() - start);
+    start = performance.now();
+    runEnsemble(core, design, {
+      count: 32,
+      seed: 1,
+      spread,
+      simulate: { contactVertices: vertices },
+    });
+    if (k >= 2) pair.cli.push(performance.now() - start);
+  }
+
   const sceneFigures = await sceneBenchFigures(core);
   const steerFigures = await steerBenchFigures(core, publicAssets);
 
@@ -208,6 +233,9 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
     ensemble_editor_ms: round(ensembleEditorMs),
+    ensemble_editor_ratio: round(median(pair.mine) / median(pair.cli)),
+    ...linkBenchFigures(leaf),
+    ...meshBenchFigures(core),
     ...sceneFigures,
     ...steerFigures,
     wasm_kb_gz: round(gzipSync(wasm, { level: 9 }).length / 1024),
