@@ -121,6 +121,94 @@ async function editRoundtripMs(page: Page, playing: boolean): Promise<number[]> 
   );
 }
 
+/** Bursts of pointer moves measured (each about one second). */
+const BURSTS = 5;
+
+/**
+ * targets.md, Reliability: 1000 pointer moves within about a second of dragging (17 a frame)
+ * keep the page responsive, no long task over 50 ms. The longest task of each burst, and as
+ * the baseline the longest of the same number of frames with nothing moved (the page's own
+ * noise on this machine). tests/browser/editor.test.ts checks the burst's result.
+ */
+async function burstLongTasks(page: Page): Promise<{ burst: number[]; idle: number[] }> {
+  const out = { burst: [] as number[], idle: [] as number[] };
+  await page.evaluate(() => window.__hedgehog!.pause());
+  for (let k = 0; k < BURSTS; k++) {
+    for (const moves of [1000, 0]) {
+      const longest = await page.evaluate(async (moves) => {
+        const view = document.getElementById('force-view')!;
+        const rect = view.getBoundingClientRect();
+        const [x, y] = [rect.left + rect.width / 2, rect.top + rect.height * 0.4];
+        const long: number[] = [0];
+        const observer = new PerformanceObserver((list) =>
+          list.getEntries().forEach((e) => long.push(e.duration)),
+        );
+        observer.observe({ type: 'longtask' });
+        const event = (type: string, py: number, buttons: number) =>
+          new PointerEvent(type, {
+            bubbles: true,
+            cancelable: true,
+            pointerId: 1,
+            pointerType: 'mouse',
+            isPrimary: true,
+            button: 0,
+            buttons,
+            clientX: x,
+            clientY: py,
+          });
+        const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+        if (moves > 0) view.dispatchEvent(event('pointerdown', y, 1));
+        for (let i = 1; i <= 1000; i++) {
+          if (moves > 0) view.dispatchEvent(event('pointermove', y - (90 * i) / 1000, 1));
+          if (i % 17 === 0) await frame();
+        }
+        if (moves > 0) view.dispatchEvent(event('pointerup', y - 90, 0));
+        // Until the worker has answered, then two frames for the last long tasks to report.
+        while (window.__hedgehog!.busy() > 0) await frame();
+        await frame();
+        await frame();
+        observer.disconnect();
+        return Math.max(...long);
+      }, moves);
+      (moves > 0 ? out.burst : out.idle).push(longest);
+    }
+    await page.keyboard.press('Control+z');
+    await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+  }
+  return out;
+}
+
+/** Drops of the 1 M-triangle binary STL measured. */
+const MESH_DROPS = 9;
+
+/**
+ * A 1 M-triangle binary STL (50 MB) dropped on the editor: ms from the drop to its refusal's
+ * message shown (read in the page, sent to the core worker, refused from its header).
+ * tests/browser/mesh-import.test.ts checks the message and that nothing changes.
+ */
+async function meshDropRefusedMs(page: Page): Promise<number[]> {
+  const runs: number[] = [];
+  for (let k = 0; k <= MESH_DROPS; k++) {
+    const ms = await page.evaluate(async () => {
+      document.getElementById('message-close')?.click();
+      const data = new Uint8Array(84 + 50 * 1_000_000);
+      new DataView(data.buffer).setUint32(80, 1_000_000, true);
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([data], 'huge.stl'));
+      const start = performance.now();
+      document.body.dispatchEvent(
+        new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }),
+      );
+      while (!/1,000,000 triangles/.test(window.__hedgehog!.message())) {
+        await new Promise((resolve) => requestAnimationFrame(resolve));
+      }
+      return performance.now() - start;
+    });
+    if (k > 0) runs.push(ms); // the first drop warms the path
+  }
+  return runs;
+}
+
 /** Types `value` into the parameters panel's input `#id` and commits it (Enter), as a user. */
 async function typeParameter(page: Page, id: string, value: string): Promise<void> {
   const input = page.locator(`#${id}`);
@@ -195,6 +283,8 @@ async function browserFigures(): Promise<Record<string, unknown>> {
     const playing = await editRoundtripMs(page, true);
     await page.keyboard.press('Control+z');
     await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+    const bursts = await burstLongTasks(page);
+    const drops = await meshDropRefusedMs(page);
     await everyTermOn(page);
     const full = await editRoundtripMs(page, false);
     const scene = await scenePlayFps(browser, url);
@@ -213,6 +303,10 @@ async function browserFigures(): Promise<Record<string, unknown>> {
         [...full].sort((a, b) => a - b)[Math.floor(0.9 * full.length)],
       ),
       startup_ms: round(startup.median),
+      burst_long_task_max_ms: round(Math.max(...bursts.burst)),
+      burst_long_task_median_ms: round(median(bursts.burst)),
+      idle_long_task_max_ms: round(Math.max(...bursts.idle)),
+      mesh_drop_refused_ms: round(median(drops)),
       scene_play_fps: round(scene.fps),
       scene_play: {
         bodies: SCENE_BODIES,
@@ -224,6 +318,8 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
       startup_phases_ms: startup.phases,
       browser: {
+        bursts: `burst_long_task_*: the longest long task (0: none over 50 ms) of each of ${BURSTS} bursts of 1000 pointer moves at 17 a frame, max and median; idle_: the same frames with no moves`,
+        mesh_drops: `mesh_drop_refused_ms: median of ${drops.length} drops of a 1 M-triangle binary STL (50 MB) after 1 warm-up, drop to message`,
         runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays; _full: wind (1.5, 0, 0.5) m/s and gusts σ (0.8, 0.3) m/s typed in the panel on top of the leaf's added mass and rotational lift), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
         chromium: await browser.version(),
         flags: CHROMIUM_FLAGS.join(' '),

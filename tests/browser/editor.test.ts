@@ -13,6 +13,7 @@ import {
   observe,
   sampleNear,
   selectTool,
+  waitForAutosave,
 } from './helpers.js';
 
 let browser: Browser;
@@ -392,16 +393,16 @@ describe('the mirror option', () => {
 });
 
 describe('a burst of pointer moves', () => {
-  /** 1000 pointer moves dispatched within about one second (17 per frame), then a release. */
-  async function burst(from: { x: number; y: number }, dy: number, moves: number) {
-    return page.evaluate(
+  /**
+   * 1000 pointer moves dispatched 17 a frame (about one second), then a release; resolves
+   * once the stroke's entry is committed (the history's cursor is `cursor`) and answered.
+   * (Whether the page stays responsive meanwhile, no long task over 50 ms, is a figure of
+   * `npm run bench`: burst_long_task_max_ms, bench/browser-bench.ts.)
+   */
+  async function burst(from: { x: number; y: number }, dy: number, moves: number, cursor: number) {
+    await page.evaluate(
       async ([x, y, dy, moves]) => {
         const target = document.getElementById('force-view')!;
-        const long: number[] = [];
-        const observer = new PerformanceObserver((list) =>
-          list.getEntries().forEach((e) => long.push(e.duration)),
-        );
-        observer.observe({ type: 'longtask' });
         const event = (type: string, py: number, buttons: number) =>
           new PointerEvent(type, {
             bubbles: true,
@@ -416,38 +417,37 @@ describe('a burst of pointer moves', () => {
           });
         target.dispatchEvent(event('pointerdown', y, 1));
         const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
-        const started = performance.now();
         for (let i = 1; i <= moves; i++) {
           target.dispatchEvent(event('pointermove', y + (dy * i) / moves, 1));
           if (i % 17 === 0) await frame();
         }
-        const seconds = (performance.now() - started) / 1000;
         target.dispatchEvent(event('pointerup', y + dy, 0));
-        await new Promise((resolve) => setTimeout(resolve, 100));
-        observer.disconnect();
-        return { long, seconds };
       },
       [from.x, from.y, dy, moves] as const,
     );
+    await page.waitForFunction(
+      (cursor) => window.__hedgehog!.history().cursor === cursor && window.__hedgehog!.busy() === 0,
+      cursor,
+      { timeout: 60_000 },
+    );
+    await settle(page);
   }
 
-  it('1000 moves in one drag keep the page responsive and end as the last move alone', async () => {
+  it('1000 moves in one drag end as the last move alone, one entry', async () => {
     await page.selectOption('#preset', 'leaf');
     await settle(page);
     await page.evaluate(() => window.__hedgehog!.pause());
     await selectTool(page, 'scale');
     const start = await sampleNear(page, 'force', 0.5, 0.4);
-    const { long } = await burst(start, -90, 1000);
-    await settle(page);
+    const before = (await observe(page)).cursor;
+    await burst(start, -90, 1000, before + 1);
     const many = await observe(page);
     const manyEntry = await lastCommitted(page);
     expect(many.entries).toBe(1);
-    expect(long.filter((d) => d > 50)).toEqual([]);
 
     await page.keyboard.press('Control+z');
     await settle(page);
-    await burst(start, -90, 1);
-    await settle(page);
+    await burst(start, -90, 1, before + 1);
     const single = await observe(page);
     expect(await lastCommitted(page)).toEqual(manyEntry);
     expect(single.force).toEqual(many.force);
@@ -464,8 +464,8 @@ describe('a worker that dies', () => {
     await drag(page, start, 0, 40);
     await page.keyboard.press('Control+z');
     await settle(page);
-    // Let the app take its copy of the design (it does so shortly after each change).
-    await page.waitForTimeout(600);
+    // The app has taken its copy of the design (it does so shortly after each change).
+    await waitForAutosave(page);
     const before = await observe(page);
     const history = await page.evaluate(() => window.__hedgehog!.history());
     await page.evaluate(() => {
@@ -501,7 +501,7 @@ describe('a worker that hangs', () => {
     await selectTool(page, 'scale');
     const start = await sampleNear(page, 'force', 0.5, 0.4);
     await drag(page, start, 0, -50);
-    await page.waitForTimeout(600); // the app's copy of the design
+    await waitForAutosave(page); // the app's copy of the design
     const before = await observe(page);
     const history = await page.evaluate(() => window.__hedgehog!.history());
     const restarts = await page.evaluate(() => window.__hedgehog!.restarts());

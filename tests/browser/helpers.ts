@@ -1,7 +1,9 @@
 // What the editor tests do as an animator would: pick arrows on a hedgehog by their place on
 // screen, drag with the mouse in small steps, and compare arrows before and after.
+import { isDeepStrictEqual } from 'node:util';
 import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, inject } from 'vitest';
+import { afterAll, beforeAll, expect, inject } from 'vitest';
+import { decodeLink } from '../../web/share/link.js';
 import { launchChromium, settle } from './harness.js';
 
 /**
@@ -117,4 +119,28 @@ export function lengths(a: number[]): number[] {
 
 export async function selectTool(page: Page, tool: string): Promise<void> {
   await page.click(`#tools button[data-tool="${tool}"]`);
+}
+
+/** The editor's autosave (web/ui/share-actions.ts AUTOSAVE_KEY). */
+const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
+
+/**
+ * Waits until the autosave holds the page's current history and cursor: the app has taken
+ * its copy of the design (the one a restarted worker gets back), which it does shortly after
+ * each change and saves at once.
+ */
+export async function waitForAutosave(page: Page): Promise<void> {
+  const current = async () => {
+    const { raw, history } = await page.evaluate((key) => {
+      return { raw: localStorage.getItem(key), history: window.__hedgehog!.history() };
+    }, AUTOSAVE_KEY);
+    if (raw === null) return false;
+    const saved = decodeLink((JSON.parse(raw) as { link: string }).link);
+    return (
+      saved.ok &&
+      saved.content.cursor === history.cursor &&
+      isDeepStrictEqual(saved.content.design.history, history.entries)
+    );
+  };
+  await expect.poll(current, { timeout: 30_000, interval: 50 }).toBe(true);
 }

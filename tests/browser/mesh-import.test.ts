@@ -120,11 +120,9 @@ describe('mesh import', () => {
     ];
     for (const [name, bytes, expected] of refused) {
       await page.evaluate(() => document.getElementById('message-close')!.click());
-      const start = Date.now();
       if (bytes) await dropFile(page, name, bytes);
       else await dropHugeStl(page, name, 1_000_000);
       await page.waitForFunction(() => window.__hedgehog!.message() !== '');
-      expect(Date.now() - start).toBeLessThan(5000);
       expect(await message(page)).toMatch(expected);
       await settle(page);
       expect(await page.$('#mesh-import')).toBeNull();

@@ -1,6 +1,9 @@
 // What the scene mode's browser tests share: its state through the test hook, waiting for a
-// run of n objects to finish, and a mouse drag in small steps.
+// run of n objects to finish, its autosave, and a mouse drag in small steps.
 import type { Page } from 'playwright-core';
+import { expect } from 'vitest';
+import type { SceneLinkContent } from '../../web/share/scene-link.js';
+import { decodeSceneLink } from '../../web/share/scene-link.js';
 import { settle } from './harness.js';
 
 export type SceneState =
@@ -39,4 +42,20 @@ export async function dragFrom(
     await page.mouse.move(from.x + (dx * i) / 12, from.y + (dy * i) / 12);
   await whileDown?.();
   await page.mouse.up();
+}
+
+/** The scene mode's autosave (web/scene-mode/scene-mode.ts SCENE_AUTOSAVE_KEY). */
+const SCENE_AUTOSAVE_KEY = 'hedgehog.scene.v1';
+
+/** Waits until the autosaved scene (a scene link in localStorage) is one `holds` accepts. */
+export async function waitForSceneAutosave(
+  page: Page,
+  holds: (scene: SceneLinkContent) => boolean,
+): Promise<void> {
+  const saved = async () => {
+    const raw = await page.evaluate((key) => localStorage.getItem(key), SCENE_AUTOSAVE_KEY);
+    const scene = raw === null ? null : decodeSceneLink(raw);
+    return scene !== null && scene.ok && holds(scene.content);
+  };
+  await expect.poll(saved, { timeout: 30_000, interval: 50 }).toBe(true);
 }

@@ -9,7 +9,7 @@ import { validateBytes } from 'gltf-validator';
 import { describe, expect, it } from 'vitest';
 import { openEditor, ROOT, screenshot, settle } from './harness.js';
 import { drag, sampleNear, sharedChromium } from './helpers.js';
-import { dragFrom, sceneState, simulated } from './scene-helpers.js';
+import { dragFrom, sceneState, simulated, waitForSceneAutosave } from './scene-helpers.js';
 
 const { browser, url } = sharedChromium();
 
@@ -68,8 +68,7 @@ describe('scene mode', () => {
     s = await state(page);
     expect(s.playing).toBe(true);
     const t0 = s.time;
-    await page.waitForTimeout(600);
-    expect((await state(page)).time).not.toBe(t0);
+    await page.waitForFunction((t0) => window.__hedgehogScene!.state().time !== t0, t0);
     expect((await state(page)).drawCalls).toBe(1);
     const pixels = await page.evaluate(() => window.__hedgehog!.pixels('preview'));
     void pixels;
@@ -194,7 +193,7 @@ describe('scene mode', () => {
     expect((await state(page)).step).toBe('opened paper.scene.json');
 
     // A reload brings the autosaved scene back.
-    await page.waitForTimeout(800);
+    await waitForSceneAutosave(page, (scene) => scene.settings.count === 9);
     await page.reload();
     await page.waitForFunction(() => window.__hedgehog?.ready === true, null, { timeout: 60_000 });
     await page.waitForFunction(() => window.__hedgehogScene?.state().designs === 1, null, {

@@ -9,7 +9,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { toBase64Url } from '../../web/share/base64url.js';
 import { openEditor, screenshot, settle } from './harness.js';
-import { drag, observe, sampleNear, sharedChromium } from './helpers.js';
+import { drag, observe, sampleNear, sharedChromium, waitForAutosave } from './helpers.js';
 
 const { browser, url } = sharedChromium();
 
@@ -154,17 +154,18 @@ describe('autosave', () => {
     await drag(page, target, 0, -60);
     const finished = await observe(page);
     expect(finished.entries).toBe(1);
-    await page.waitForFunction(() => {
-      const raw = localStorage.getItem('hedgehog.autosave.v1');
-      return raw !== null && window.__hedgehog!.busy() === 0;
-    });
-    await page.waitForTimeout(400);
+    await waitForAutosave(page);
 
-    // A second stroke, previewed but never finished: the tab closes with the button down.
+    // A second stroke, previewed but never finished: the tab closes with the button down,
+    // once the worker has answered its previews.
+    const revision = await page.evaluate(() => window.__hedgehog!.revision());
     await page.mouse.move(target.x, target.y);
     await page.mouse.down();
     for (let i = 1; i <= 10; i++) await page.mouse.move(target.x, target.y + 8 * i);
-    await page.waitForTimeout(300);
+    await page.waitForFunction(
+      (r) => window.__hedgehog!.revision() > r && window.__hedgehog!.busy() === 0,
+      revision,
+    );
     await page.close();
 
     const again = await context.newPage();
