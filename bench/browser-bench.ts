@@ -126,12 +126,13 @@ const BURSTS = 5;
 
 /**
  * targets.md, Reliability: 1000 pointer moves within about a second of dragging (17 a frame)
- * keep the page responsive, no long task over 50 ms. The longest task of each burst, and as
- * the baseline the longest of the same number of frames with nothing moved (the page's own
- * noise on this machine). tests/browser/editor.test.ts checks the burst's result.
+ * keep the page responsive, no long task over 50 ms. The longest task of each burst (the
+ * fall paused, as the test drags), and as the baseline the longest of the same number of
+ * frames with no move and the fall playing (the page drawing every frame: what the drawing
+ * alone costs on this machine). tests/browser/editor.test.ts checks the burst's result.
  */
-async function burstLongTasks(page: Page): Promise<{ burst: number[]; idle: number[] }> {
-  const out = { burst: [] as number[], idle: [] as number[] };
+async function burstLongTasks(page: Page): Promise<{ burst: number[]; playing: number[] }> {
+  const out = { burst: [] as number[], playing: [] as number[] };
   await page.evaluate(() => window.__hedgehog!.pause());
   for (let k = 0; k < BURSTS; k++) {
     for (const moves of [1000, 0]) {
@@ -157,6 +158,7 @@ async function burstLongTasks(page: Page): Promise<{ burst: number[]; idle: numb
             clientY: py,
           });
         const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+        if (moves === 0) document.getElementById('play')!.click();
         if (moves > 0) view.dispatchEvent(event('pointerdown', y, 1));
         for (let i = 1; i <= 1000; i++) {
           if (moves > 0) view.dispatchEvent(event('pointermove', y - (90 * i) / 1000, 1));
@@ -168,9 +170,10 @@ async function burstLongTasks(page: Page): Promise<{ burst: number[]; idle: numb
         await frame();
         await frame();
         observer.disconnect();
+        window.__hedgehog!.pause();
         return Math.max(...long);
       }, moves);
-      (moves > 0 ? out.burst : out.idle).push(longest);
+      (moves > 0 ? out.burst : out.playing).push(longest);
     }
     await page.keyboard.press('Control+z');
     await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
@@ -305,7 +308,7 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       startup_ms: round(startup.median),
       burst_long_task_max_ms: round(Math.max(...bursts.burst)),
       burst_long_task_median_ms: round(median(bursts.burst)),
-      idle_long_task_max_ms: round(Math.max(...bursts.idle)),
+      playing_long_task_max_ms: round(Math.max(...bursts.playing)),
       mesh_drop_refused_ms: round(median(drops)),
       scene_play_fps: round(scene.fps),
       scene_play: {
@@ -318,7 +321,7 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
       startup_phases_ms: startup.phases,
       browser: {
-        bursts: `burst_long_task_*: the longest long task (0: none over 50 ms) of each of ${BURSTS} bursts of 1000 pointer moves at 17 a frame, max and median; idle_: the same frames with no moves`,
+        bursts: `burst_long_task_*: the longest long task (0: none over 50 ms) of each of ${BURSTS} bursts of 1000 pointer moves at 17 a frame (fall paused), max and median; playing_long_task_max_ms: the same frames with no move, the fall playing`,
         mesh_drops: `mesh_drop_refused_ms: median of ${drops.length} drops of a 1 M-triangle binary STL (50 MB) after 1 warm-up, drop to message`,
         runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays; _full: wind (1.5, 0, 0.5) m/s and gusts σ (0.8, 0.3) m/s typed in the panel on top of the leaf's added mass and rotational lift), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
         chromium: await browser.version(),
