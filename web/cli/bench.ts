@@ -16,28 +16,11 @@ import { ensembleWorlds } from '../explore/ensemble-worlds.js';
 import { simulateRaw } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
+import { median, round, time } from './bench-timing.js';
 import { linkBenchFigures } from './link-bench.js';
 import { meshBenchFigures } from './mesh-bench.js';
 import { sceneBenchFigures } from './scene-bench.js';
 import { steerBenchFigures } from '../steer/steer-bench.js';
-
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  const mid = s.length >> 1;
-  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
-}
-
-/** Median wall time of `runs` calls in ms, after `warmup` untimed calls. */
-function time(work: () => void, runs = 20, warmup = 2): number {
-  for (let i = 0; i < warmup; i++) work();
-  const samples: number[] = [];
-  for (let i = 0; i < runs; i++) {
-    const start = performance.now();
-    work();
-    samples.push(performance.now() - start);
-  }
-  return median(samples);
-}
 
 /** Like time(), with fresh input made (untimed) before every run. */
 function timeEach<T>(make: () => T, work: (input: T) => void, runs = 20, warmup = 2): number {
@@ -77,8 +60,6 @@ function shEvalNs(core: HedgehogCore, degree: number, count: number, definition:
     wasm._free(outPtr);
   }
 }
-
-const round = (x: number, digits = 4) => Number(x.toPrecision(digits));
 
 /**
  * The leaf with every term beyond OmniAD (targets.md simulate_full_ms): added mass and

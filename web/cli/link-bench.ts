@@ -8,6 +8,7 @@ import { deflateSync, inflateSync } from 'fflate';
 import type { Design, HistoryEntry } from '../design/types.js';
 import { toBase64Url } from '../share/base64url.js';
 import { decodeLink, encodeLink, originFingerprint } from '../share/link.js';
+import { median, round, samples } from './bench-timing.js';
 
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_=+/.%#<"\u00e9';
 
@@ -46,48 +47,22 @@ function rawLink(payload: string): string {
   return 'h1.' + toBase64Url(deflateSync(new TextEncoder().encode(payload)));
 }
 
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  const mid = s.length >> 1;
-  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
-}
-
-/** ms of each call, `runs` times after one untimed call. */
-function samples(work: () => void, runs: number): number[] {
-  work();
-  const out: number[] = [];
-  for (let i = 0; i < runs; i++) {
-    const start = performance.now();
-    work();
-    out.push(performance.now() - start);
-  }
-  return out;
-}
-
-/** The leaf as the editor links it, and the same with 50 brush strokes in its history. */
+/** The leaf as the editor links it, and the same with 50 scale strokes of 14 arrows each. */
 function leafLinks(leaf: Design): string[] {
   const presetOrigin = { name: 'leaf', fingerprint: originFingerprint(leaf.origin) };
-  let seed = 12345;
-  const next = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296;
-  const history: HistoryEntry[] = Array.from({ length: 50 }, (_, n) => {
-    const first = Math.floor(next() * 480);
-    const indices = Array.from({ length: 14 }, (_, i) => first + i);
-    return {
-      field: n % 3 ? 'force' : 'torque',
-      op: 'scale',
-      indices,
-      weights: indices.map(() => Math.round(next() * 1e4) / 1e4 || 1),
-      factor: Math.round(next() * 2e6) / 1e6 + 0.1,
-    };
-  });
+  const history: HistoryEntry[] = Array.from({ length: 50 }, (_, n) => ({
+    field: n % 3 ? 'force' : 'torque',
+    op: 'scale',
+    indices: Array.from({ length: 14 }, (_, i) => (37 * n + i) % 500),
+    weights: Array.from({ length: 14 }, (_, i) => 1 - i / 16),
+    factor: 1 + ((n % 7) - 3) / 20,
+  }));
   return [encodeLink(leaf, { presetOrigin }), encodeLink({ ...leaf, history }, { presetOrigin })];
 }
 
-const round = (x: number) => Number(x.toPrecision(4));
-
 export function linkBenchFigures(leaf: Design): Record<string, unknown> {
   const sources = leafLinks(leaf);
-  const valid = sources.flatMap((link) => samples(() => decodeLink(link), 20));
+  const valid = sources.flatMap((link) => samples(() => decodeLink(link)));
   const mutated = mutatedLinks(sources, 10_000, 987654321);
   const times = mutated.map((text) => {
     const start = performance.now();
@@ -96,7 +71,7 @@ export function linkBenchFigures(leaf: Design): Record<string, unknown> {
   });
   // The slowest mutation timed again: a pause of the machine is not the link's.
   const worst = times.indexOf(Math.max(...times));
-  const slowest = Math.min(...samples(() => decodeLink(mutated[worst]), 5));
+  const slowest = Math.min(...samples(() => decodeLink(mutated[worst]), 5, 0));
   const long = 'h1.' + 'A'.repeat(3 * 1024 * 1024);
   const json = '{"design":{"name":"' + 'a'.repeat(20 * 1024 * 1024) + '"}}';
   const bomb = rawLink(json);
@@ -105,9 +80,9 @@ export function linkBenchFigures(leaf: Design): Record<string, unknown> {
     link_decode_ms: round(median(valid)),
     link_mutated_decode_ms: round(median(times)),
     link_mutated_decode_max_ms: round(slowest),
-    link_too_long_refused_ms: round(median(samples(() => decodeLink(long), 20))),
-    link_bomb_refused_ms: round(median(samples(() => decodeLink(bomb), 20))),
-    link_bomb_inflate_ms: round(median(samples(() => inflateSync(bombBytes), 20))),
+    link_too_long_refused_ms: round(median(samples(() => decodeLink(long)))),
+    link_bomb_refused_ms: round(median(samples(() => decodeLink(bomb)))),
+    link_bomb_inflate_ms: round(median(samples(() => inflateSync(bombBytes)))),
     link_bomb_kb: round(bomb.length / 1024),
   };
 }

@@ -6,27 +6,8 @@
 import type { HedgehogCore } from '../core/core.js';
 import { importMeshFile, MeshError } from '../engine/mesh-import.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
+import { round, time } from './bench-timing.js';
 
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  const mid = s.length >> 1;
-  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
-}
-
-/** Median ms of `runs` calls after two untimed ones. */
-function time(work: () => void, runs = 20): number {
-  work();
-  work();
-  const out: number[] = [];
-  for (let i = 0; i < runs; i++) {
-    const start = performance.now();
-    work();
-    out.push(performance.now() - start);
-  }
-  return median(out);
-}
-
-const round = (x: number) => Number(x.toPrecision(4));
 const text = (s: string) => new TextEncoder().encode(s);
 
 export function meshBenchFigures(core: HedgehogCore): Record<string, unknown> {
