@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import { promisify } from 'node:util';
 import type { Browser, Page } from 'playwright-core';
 import { buildAndServe, CHROMIUM_FLAGS, launchChromium, ROOT } from '../tests/browser/harness.js';
+import { pointerBurst, sampleNear } from '../tests/browser/helpers.js';
 
 const STARTUP_LOADS = 9;
 const EDIT_WARMUP = 5;
@@ -133,50 +134,45 @@ const BURSTS = 5;
  */
 async function burstLongTasks(page: Page): Promise<{ burst: number[]; playing: number[] }> {
   const out = { burst: [] as number[], playing: [] as number[] };
+  // Long tasks from now on, in the page (the observer reports each task once it has ended).
+  const observe = () =>
+    page.evaluate(() => {
+      const long: number[] = [0];
+      const observer = new PerformanceObserver((list) =>
+        list.getEntries().forEach((e) => long.push(e.duration)),
+      );
+      observer.observe({ type: 'longtask' });
+      Object.assign(window, { __benchLongTasks: { long, observer } });
+    });
+  // The longest since observe(), once the worker has answered and two frames have drawn.
+  const longest = () =>
+    page.evaluate(async () => {
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      while (window.__hedgehog!.busy() > 0) await frame();
+      await frame();
+      await frame();
+      const { long, observer } = (
+        window as unknown as { __benchLongTasks: { long: number[]; observer: PerformanceObserver } }
+      ).__benchLongTasks;
+      observer.disconnect();
+      return Math.max(...long);
+    });
   await page.evaluate(() => window.__hedgehog!.pause());
+  const start = await sampleNear(page, 'force', 0.5, 0.4);
   for (let k = 0; k < BURSTS; k++) {
-    for (const moves of [1000, 0]) {
-      const longest = await page.evaluate(async (moves) => {
-        const view = document.getElementById('force-view')!;
-        const rect = view.getBoundingClientRect();
-        const [x, y] = [rect.left + rect.width / 2, rect.top + rect.height * 0.4];
-        const long: number[] = [0];
-        const observer = new PerformanceObserver((list) =>
-          list.getEntries().forEach((e) => long.push(e.duration)),
-        );
-        observer.observe({ type: 'longtask' });
-        const event = (type: string, py: number, buttons: number) =>
-          new PointerEvent(type, {
-            bubbles: true,
-            cancelable: true,
-            pointerId: 1,
-            pointerType: 'mouse',
-            isPrimary: true,
-            button: 0,
-            buttons,
-            clientX: x,
-            clientY: py,
-          });
-        const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
-        if (moves === 0) document.getElementById('play')!.click();
-        if (moves > 0) view.dispatchEvent(event('pointerdown', y, 1));
-        for (let i = 1; i <= 1000; i++) {
-          if (moves > 0) view.dispatchEvent(event('pointermove', y - (90 * i) / 1000, 1));
-          if (i % 17 === 0) await frame();
-        }
-        if (moves > 0) view.dispatchEvent(event('pointerup', y - 90, 0));
-        // Until the worker has answered, then two frames for the last long tasks to report.
-        while (window.__hedgehog!.busy() > 0) await frame();
-        await frame();
-        await frame();
-        observer.disconnect();
-        window.__hedgehog!.pause();
-        return Math.max(...long);
-      }, moves);
-      (moves > 0 ? out.burst : out.playing).push(longest);
-    }
+    await observe();
+    await pointerBurst(page, start, -90, 1000);
+    out.burst.push(await longest());
     await page.keyboard.press('Control+z');
     await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+    await observe();
+    await page.evaluate(async () => {
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      document.getElementById('play')!.click();
+      for (let i = 0; i < Math.ceil(1000 / 17); i++) await frame();
+    });
+    out.playing.push(await longest());
+    await page.evaluate(() => window.__hedgehog!.pause());
   }
   return out;
 }

@@ -11,6 +11,7 @@ import {
   lastCommitted,
   lengths,
   observe,
+  pointerBurst,
   sampleNear,
   selectTool,
   waitForAutosave,
@@ -400,31 +401,7 @@ describe('a burst of pointer moves', () => {
    * `npm run bench`: burst_long_task_max_ms, bench/browser-bench.ts.)
    */
   async function burst(from: { x: number; y: number }, dy: number, moves: number, cursor: number) {
-    await page.evaluate(
-      async ([x, y, dy, moves]) => {
-        const target = document.getElementById('force-view')!;
-        const event = (type: string, py: number, buttons: number) =>
-          new PointerEvent(type, {
-            bubbles: true,
-            cancelable: true,
-            pointerId: 1,
-            pointerType: 'mouse',
-            isPrimary: true,
-            button: 0,
-            buttons,
-            clientX: x,
-            clientY: py,
-          });
-        target.dispatchEvent(event('pointerdown', y, 1));
-        const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
-        for (let i = 1; i <= moves; i++) {
-          target.dispatchEvent(event('pointermove', y + (dy * i) / moves, 1));
-          if (i % 17 === 0) await frame();
-        }
-        target.dispatchEvent(event('pointerup', y + dy, 0));
-      },
-      [from.x, from.y, dy, moves] as const,
-    );
+    await pointerBurst(page, from, dy, moves);
     await page.waitForFunction(
       (cursor) => window.__hedgehog!.history().cursor === cursor && window.__hedgehog!.busy() === 0,
       cursor,

@@ -65,6 +65,43 @@ export async function drag(
   await settle(page);
 }
 
+/**
+ * A burst faster than any mouse: a press on the force hedgehog at `from`, `moves` pointer
+ * moves by `dy` px in all, dispatched 17 a frame (1000 in about a second), and a release.
+ */
+export async function pointerBurst(
+  page: Page,
+  from: { x: number; y: number },
+  dy: number,
+  moves: number,
+): Promise<void> {
+  await page.evaluate(
+    async ([x, y, dy, moves]) => {
+      const target = document.getElementById('force-view')!;
+      const event = (type: string, py: number, buttons: number) =>
+        new PointerEvent(type, {
+          bubbles: true,
+          cancelable: true,
+          pointerId: 1,
+          pointerType: 'mouse',
+          isPrimary: true,
+          button: 0,
+          buttons,
+          clientX: x,
+          clientY: py,
+        });
+      target.dispatchEvent(event('pointerdown', y, 1));
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      for (let i = 1; i <= moves; i++) {
+        target.dispatchEvent(event('pointermove', y + (dy * i) / moves, 1));
+        if (i % 17 === 0) await frame();
+      }
+      target.dispatchEvent(event('pointerup', y + dy, 0));
+    },
+    [from.x, from.y, dy, moves] as const,
+  );
+}
+
 export interface Observed {
   force: number[];
   torque: number[];
