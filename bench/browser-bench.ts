@@ -127,51 +127,51 @@ const BURSTS = 5;
 
 /**
  * targets.md, Reliability: 1000 pointer moves within about a second of dragging (17 a frame)
- * keep the page responsive, no long task over 50 ms. The longest task of each burst (the
- * fall paused, as the test drags), and as the baseline the longest of the same number of
- * frames with no move and the fall playing (the page drawing every frame: what the drawing
- * alone costs on this machine). tests/browser/editor.test.ts checks the burst's result.
+ * keep the page responsive, no long task over 50 ms. For each burst (the fall paused, as the
+ * test drags): the longest task while the moves are dispatched, and the longest from the
+ * release until the worker has answered and two frames have drawn (the commit shown). The
+ * baseline: the longest task of the same number of frames with no move and the fall playing
+ * (the page drawing every frame: what drawing alone costs on this machine), started once the
+ * page is settled. tests/browser/editor.test.ts checks the burst's result.
  */
-async function burstLongTasks(page: Page): Promise<{ burst: number[]; playing: number[] }> {
-  const out = { burst: [] as number[], playing: [] as number[] };
-  // Long tasks from now on, in the page (the observer reports each task once it has ended).
-  const observe = () =>
-    page.evaluate(() => {
-      const long: number[] = [0];
-      const observer = new PerformanceObserver((list) =>
-        list.getEntries().forEach((e) => long.push(e.duration)),
-      );
-      observer.observe({ type: 'longtask' });
-      Object.assign(window, { __benchLongTasks: { long, observer } });
-    });
-  // The longest since observe(), once the worker has answered and two frames have drawn.
-  const longest = () =>
-    page.evaluate(async () => {
+async function burstLongTasks(
+  page: Page,
+): Promise<{ moves: number[]; release: number[]; playing: number[] }> {
+  const out = { moves: [] as number[], release: [] as number[], playing: [] as number[] };
+  await page.evaluate(() => {
+    const long: number[] = [];
+    new PerformanceObserver((list) =>
+      list.getEntries().forEach((e) => long.push(e.duration)),
+    ).observe({ type: 'longtask' });
+    Object.assign(window, { __benchLongTasks: long });
+  });
+  /** The longest task since the last call (0: none); with `settled`, once the page is. */
+  const longest = (settled: boolean) =>
+    page.evaluate(async (settled) => {
       const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
-      while (window.__hedgehog!.busy() > 0) await frame();
-      await frame();
-      await frame();
-      const { long, observer } = (
-        window as unknown as { __benchLongTasks: { long: number[]; observer: PerformanceObserver } }
-      ).__benchLongTasks;
-      observer.disconnect();
-      return Math.max(...long);
-    });
+      if (settled) {
+        while (window.__hedgehog!.busy() > 0) await frame();
+        await frame();
+        await frame();
+      }
+      const long = (window as unknown as { __benchLongTasks: number[] }).__benchLongTasks;
+      return Math.max(0, ...long.splice(0));
+    }, settled);
   await page.evaluate(() => window.__hedgehog!.pause());
   const start = await sampleNear(page, 'force', 0.5, 0.4);
   for (let k = 0; k < BURSTS; k++) {
-    await observe();
+    await longest(true);
     await pointerBurst(page, start, -90, 1000);
-    out.burst.push(await longest());
+    out.moves.push(await longest(false));
+    out.release.push(await longest(true));
     await page.keyboard.press('Control+z');
-    await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
-    await observe();
+    await longest(true);
     await page.evaluate(async () => {
       const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
       document.getElementById('play')!.click();
       for (let i = 0; i < Math.ceil(1000 / 17); i++) await frame();
     });
-    out.playing.push(await longest());
+    out.playing.push(await longest(false));
     await page.evaluate(() => window.__hedgehog!.pause());
   }
   return out;
@@ -302,8 +302,9 @@ async function browserFigures(): Promise<Record<string, unknown>> {
         [...full].sort((a, b) => a - b)[Math.floor(0.9 * full.length)],
       ),
       startup_ms: round(startup.median),
-      burst_long_task_max_ms: round(Math.max(...bursts.burst)),
-      burst_long_task_median_ms: round(median(bursts.burst)),
+      burst_long_task_max_ms: round(Math.max(...bursts.moves)),
+      burst_long_task_median_ms: round(median(bursts.moves)),
+      burst_release_long_task_max_ms: round(Math.max(...bursts.release)),
       playing_long_task_max_ms: round(Math.max(...bursts.playing)),
       mesh_drop_refused_ms: round(median(drops)),
       scene_play_fps: round(scene.fps),
@@ -317,7 +318,7 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
       startup_phases_ms: startup.phases,
       browser: {
-        bursts: `burst_long_task_*: the longest long task (0: none over 50 ms) of each of ${BURSTS} bursts of 1000 pointer moves at 17 a frame (fall paused), max and median; playing_long_task_max_ms: the same frames with no move, the fall playing`,
+        bursts: `burst_long_task_*: the longest long task (0: none over 50 ms) while the moves of each of ${BURSTS} bursts of 1000 pointer moves at 17 a frame are dispatched (fall paused), max and median; burst_release_: from each release to its commit answered and drawn; playing_long_task_max_ms: the same frames with no move, the fall playing`,
         mesh_drops: `mesh_drop_refused_ms: median of ${drops.length} drops of a 1 M-triangle binary STL (50 MB) after 1 warm-up, drop to message`,
         runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays; _full: wind (1.5, 0, 0.5) m/s and gusts σ (0.8, 0.3) m/s typed in the panel on top of the leaf's added mass and rotational lift), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
         chromium: await browser.version(),
