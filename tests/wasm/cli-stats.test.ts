@@ -6,6 +6,7 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { motionStats } from '../../web/design/stats.js';
+import { parseDesign } from '../../web/design/validate.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
 import { cliSandbox } from './cli-runner.js';
 
@@ -39,9 +40,16 @@ describe('hedgehog stats', () => {
       'turns',
       'landing',
       'regime',
+      'reynolds',
+      'inertia_ratio',
+      'model_note',
     ]);
     const trajectory: Trajectory = json(hedgehog('simulate', file('leaf.json')));
-    expect(stats).toEqual(motionStats(trajectory));
+    expect(stats).toEqual(motionStats(trajectory, parseDesign(leaf)));
+    // The leaf falls within the range the laws were checked over (docs/validation.md).
+    expect(stats.reynolds).toBeGreaterThan(100);
+    expect(stats.inertia_ratio).toBeGreaterThan(0);
+    expect(stats.model_note).toBeNull();
     // And directly from the frames, for the keys that are read off them.
     const first = trajectory.frames[0];
     const last = trajectory.frames[trajectory.frames.length - 1];
