@@ -4,13 +4,8 @@
 import { describe, expect, it } from 'vitest';
 
 import type { Design, HistoryEntry } from '../../web/design/types.js';
-import {
-  decodeLink,
-  encodeLink,
-  linkFromFragment,
-  linkUrl,
-  originFingerprint,
-} from '../../web/share/link.js';
+import { decodeLink, encodeLink, linkFromFragment, linkUrl } from '../../web/share/link.js';
+import { originFingerprint } from '../../web/design/presets.js';
 import { toBase64Url } from '../../web/share/base64url.js';
 import { parseDesign } from '../../web/design/validate.js';
 import { deflateSync } from 'fflate';

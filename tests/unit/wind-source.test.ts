@@ -7,7 +7,7 @@ import { windField } from '../../web/design/gust.js';
 import { FRAME_STRIDE } from '../../web/design/trajectory.js';
 import type { Air } from '../../web/design/types.js';
 import { designWind } from '../../web/preview/wind-indicator.js';
-import type { PackedTrajectory } from '../../web/worker/protocol.js';
+import type { PackedTrajectory } from '../../web/design/view-model.js';
 
 /** A fall at 60 fps straight down from 3 m at 1 m/s. */
 function fall(n: number): PackedTrajectory {

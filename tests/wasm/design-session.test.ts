@@ -8,7 +8,7 @@ import { loadCore, packageRoot } from '../../web/core/load-node.js';
 import type { AssetSource } from '../../web/engine/preset-library.js';
 import { relativeError } from '../../web/engine/fields.js';
 import { DesignSession } from '../../web/worker/design-session.js';
-import type { PreviewSnapshot, Snapshot } from '../../web/worker/protocol.js';
+import type { PreviewSnapshot, Snapshot } from '../../web/design/view-model.js';
 import { scaleStroke as scale } from '../support/brush-strokes.js';
 
 /** public/ as shipped, with a stand-in leaf spec where the preset file is not there yet. */

@@ -19,7 +19,7 @@ import { parseDesign } from '../../web/design/validate.js';
 import { contactVertices } from '../../web/engine/body-mesh.js';
 import { buildPreset } from '../../web/engine/preset-library.js';
 import { simulateDesign } from '../../web/engine/simulation.js';
-import { sceneResultGlb, sceneResultJson } from '../../web/scene/outputs.js';
+import { sceneResultGlb, sceneResultJson } from '../../web/share/scene-outputs.js';
 import type { SceneRun } from '../../web/scene/run.js';
 import {
   inThreadRunner,

@@ -13,7 +13,7 @@ import { SolveCancelled } from '../../web/steer/budget.js';
 import type { Progress } from '../../web/steer/budget.js';
 import { followPath } from '../../web/steer/follow.js';
 import { solveLanding } from '../../web/steer/land.js';
-import { FallRunner, groundHit } from '../../web/steer/fall.js';
+import { FallRunner, groundHit } from '../../web/engine/fall-runner.js';
 import { parseTargetPath } from '../../web/steer/path-csv.js';
 
 let core: HedgehogCore;

@@ -17,7 +17,7 @@ import { simulateRaw } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
 import { sceneBenchFigures } from './scene-bench.js';
-import { steerBenchFigures } from '../steer/steer-bench.js';
+import { steerBenchFigures } from './steer-bench.js';
 
 function median(values: number[]): number {
   const s = [...values].sort((a, b) => a - b);

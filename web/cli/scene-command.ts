@@ -8,7 +8,7 @@ import { availableParallelism } from 'node:os';
 import { dirname, resolve } from 'node:path';
 
 import type { HedgehogCore } from '../core/core.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
+import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../share/scene-outputs.js';
 import { inThreadRunner, prepareScene, runScene } from '../scene/run.js';
 import { parseSceneText } from '../scene/validate.js';
 import type { DesignFiles } from '../scene/validate.js';

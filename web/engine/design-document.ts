@@ -19,8 +19,8 @@ import {
 import type { Design, FitPrior, HistoryEntry, Origin } from '../design/types.js';
 import { isParamsEntry } from '../design/types.js';
 import { parseDesign, parseEdit, presetDefaultedKeys } from '../design/validate.js';
-import type { LinkContent } from '../share/link.js';
-import { originFingerprint } from '../share/link.js';
+import type { LinkContent } from '../design/presets.js';
+import { originFingerprint } from '../design/presets.js';
 import { resolveBodyMesh, scaledMesh } from './body-mesh.js';
 import type { DesignFields, FitChoice } from './editing.js';
 import { applyEntry, fitterFor, originFields } from './editing.js';

@@ -4,30 +4,21 @@
 // same preset file and mesh, else it is computed here (sampled and fitted, ~0.2 s).
 import type { HedgehogCore, TriangleMesh } from '../core/core.js';
 import { InputError } from '../design/errors.js';
+import { isPresetName, PRESET_NAMES } from '../design/presets.js';
+import type { PresetName } from '../design/presets.js';
 import type { Design } from '../design/types.js';
 import { parseObj } from './obj-mesh.js';
 import { PRESET_CODE_VERSION, presetDesign } from './preset.js';
 import type { PresetSpec } from './preset.js';
 import { fittedPresetPath, presetSourceHash, readFittedPreset } from './preset-fitted.js';
 
+// The names live in design/presets.ts (links and scenes name presets without the builder).
+export { isPresetName, PRESET_NAMES } from '../design/presets.js';
+export type { PresetName } from '../design/presets.js';
+
 /** Reads a text asset by its path relative to public/. */
 export interface AssetSource {
   readText(path: string): Promise<string>;
-}
-
-export const PRESET_NAMES = [
-  'leaf',
-  'paper',
-  'card',
-  'umbrella',
-  'hat',
-  'maple-seed',
-  'sphere',
-] as const;
-export type PresetName = (typeof PRESET_NAMES)[number];
-
-export function isPresetName(name: string): name is PresetName {
-  return (PRESET_NAMES as readonly string[]).includes(name);
 }
 
 function checkedName(name: string): PresetName {

@@ -7,7 +7,7 @@
 import type { EnsembleAnswer, EnsembleArgs } from './ensemble-worlds.js';
 import type { HistoryEntry } from '../design/types.js';
 import type { Progress } from '../steer/budget.js';
-import type { GroundHit } from '../steer/fall.js';
+import type { GroundHit } from '../engine/fall-runner.js';
 import type { LandTarget } from '../steer/land.js';
 import type { SolveInput } from '../worker/protocol.js';
 

@@ -10,7 +10,7 @@ import type { BodyShape } from '../render/body-geometry.js';
 import { PolylineBuffer, WidePolylineBuffer } from '../render/line-buffers.js';
 import type { Stage } from '../render/stage.js';
 import type { View } from '../render/view.js';
-import type { PackedTrajectory } from '../worker/protocol.js';
+import type { PackedTrajectory } from '../design/view-model.js';
 import type { WindSource } from './wind-indicator.js';
 import { WindIndicator } from './wind-indicator.js';
 

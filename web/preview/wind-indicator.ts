@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { windField } from '../design/gust.js';
 import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { Air, Vec3 } from '../design/types.js';
-import type { PackedTrajectory } from '../worker/protocol.js';
+import type { PackedTrajectory } from '../design/view-model.js';
 
 /** The wind at the body at frame `index` of a fall, world frame, m/s, written into `out`. */
 export interface WindSource {

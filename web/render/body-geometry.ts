@@ -1,7 +1,7 @@
 // The body's triangle mesh (body frame, from the worker) as one three.js geometry shared by
 // every view (one GPU copy), with its bounding radius so that a view can scale it to fit.
 import * as THREE from 'three';
-import type { BodyMesh } from '../worker/protocol.js';
+import type { BodyMesh } from '../design/view-model.js';
 
 /** The body as the views draw it; `radius`: the largest distance of a vertex from the origin. */
 export interface BodyShape {

@@ -11,17 +11,17 @@ import type { Design } from '../design/types.js';
 import { InputError } from '../design/errors.js';
 import { parseJsonText } from '../design/json-text.js';
 import { motionStats } from '../design/stats.js';
-import { PRESET_NAMES } from '../engine/preset-library.js';
+import { PRESET_NAMES } from '../design/presets.js';
 import { Playback } from '../preview/playback.js';
 import { transportBar } from '../preview/playback-controls.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
+import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../share/scene-outputs.js';
 import type { SceneRun } from '../scene/run.js';
 import type { SceneFile, SceneFileDesign } from '../scene/scene-document.js';
 import { SceneDocument, sceneFileJson, withValue } from '../scene/scene-document.js';
 import { openedDesignFiles } from '../scene/design-files.js';
 import type { DesignFiles } from '../scene/validate.js';
 import { parseScene } from '../scene/validate.js';
-import { originFingerprint } from '../share/link.js';
+import { originFingerprint } from '../design/presets.js';
 import {
   decodeSceneLink,
   encodeSceneLink,

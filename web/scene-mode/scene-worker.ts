@@ -13,7 +13,8 @@ import type { PreparedScene } from '../scene/run.js';
 import { prepareScene, simulateObjectFall } from '../scene/run.js';
 import type { SceneDesign } from '../scene/scene.js';
 import { parseScene } from '../scene/validate.js';
-import { decodeLink, originFingerprint, presetNameOf } from '../share/link.js';
+import { originFingerprint } from '../design/presets.js';
+import { decodeLink, presetNameOf } from '../share/link.js';
 import { FetchAssets } from '../worker/fetch-assets.js';
 import type { SceneReply, SceneRequest } from './scene-protocol.js';
 

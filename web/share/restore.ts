@@ -7,8 +7,10 @@ import type { Design, Origin } from '../design/types.js';
 import { DesignDocument } from '../engine/design-document.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { buildPreset } from '../engine/preset-library.js';
-import type { EncodeOptions, LinkContent, PresetOrigin } from './link.js';
-import { encodeLink, originFingerprint, presetNameOf } from './link.js';
+import type { LinkContent, PresetOrigin } from '../design/presets.js';
+import { originFingerprint } from '../design/presets.js';
+import type { EncodeOptions } from './link.js';
+import { encodeLink, presetNameOf } from './link.js';
 
 export interface Restored {
   /** The design at the link's cursor (history up to it), its coefficients replayed. */

@@ -8,7 +8,7 @@ import { InputError } from '../design/errors.js';
 import { isJsonObject } from '../design/readers.js';
 import type { SceneFile } from '../scene/scene-document.js';
 import { parseScene } from '../scene/validate.js';
-import type { PresetOrigin } from './link.js';
+import type { PresetOrigin } from '../design/presets.js';
 import { encodeLink, linkFromFragment, linkUrl, packLink, unpackLink } from './link.js';
 
 /** The URL fragment key: `#s=h1.…`. */

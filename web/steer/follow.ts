@@ -20,7 +20,7 @@ import { DesignDocument } from '../engine/design-document.js';
 import { fieldsAfter, paramsEntryFor } from './append.js';
 import { EvaluationBudget } from './budget.js';
 import type { SolveControl } from './budget.js';
-import { FallRunner } from './fall.js';
+import { FallRunner } from '../engine/fall-runner.js';
 import { levenbergMarquardt } from './least-squares.js';
 import { regionsAlong } from './field-regions.js';
 import type { BrushRegion } from './field-regions.js';

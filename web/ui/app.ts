@@ -6,7 +6,7 @@ import { HedgehogPanel } from '../editor/hedgehog-panel.js';
 import type { PanelSettings, StrokeSink } from '../editor/hedgehog-panel.js';
 import type { Tool, ToolName } from '../editor/tools.js';
 import { TOOLS, toolNamed } from '../editor/tools.js';
-import { PRESET_NAMES } from '../engine/preset-library.js';
+import { PRESET_NAMES } from '../design/presets.js';
 import type { SymmetryPlane } from '../editor/mirror.js';
 import { mirrorEntry, mirrorMap, SYMMETRIC_ERROR } from '../editor/mirror.js';
 import { Playback } from '../preview/playback.js';

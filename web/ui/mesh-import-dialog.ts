@@ -6,7 +6,7 @@ import {
   DEFAULT_DENSITY,
   type ImportOptions,
 } from '../engine/mesh-import.js';
-import type { MeshSummary } from '../worker/protocol.js';
+import type { MeshSummary } from '../design/view-model.js';
 
 /** An element with its properties set and its children appended (explore.ts uses it too). */
 export function element<K extends keyof HTMLElementTagNameMap>(

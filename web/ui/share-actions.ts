@@ -11,15 +11,9 @@ import { parseJsonText } from '../design/json-text.js';
 import { parseDesign } from '../design/validate.js';
 import { MAX_IMPORT_BYTES, type MeshData } from '../engine/mesh-import.js';
 import { motionToGlb } from '../share/gltf-export.js';
-import type { LinkContent, PresetOrigin } from '../share/link.js';
-import {
-  decodeLink,
-  encodeLink,
-  linkFromFragment,
-  linkUrl,
-  originFingerprint,
-  presetNameOf,
-} from '../share/link.js';
+import type { LinkContent, PresetOrigin } from '../design/presets.js';
+import { originFingerprint } from '../design/presets.js';
+import { decodeLink, encodeLink, linkFromFragment, linkUrl, presetNameOf } from '../share/link.js';
 import type { App } from './app.js';
 import { askMeshImportOptions } from './mesh-import-dialog.js';
 import { describeError } from './messages.js';

@@ -2,7 +2,7 @@
 // shell and opens, in this order: the design of a share link (#d=…), the preset named in the
 // URL (?preset=NAME), the autosaved design, or the leaf. A bad link opens the leaf with a
 // message.
-import { isPresetName } from '../engine/preset-library.js';
+import { isPresetName } from '../design/presets.js';
 import { CoreClient } from '../worker/client.js';
 import { App } from './app.js';
 import { Explore, installExploreHook } from '../explore/explore.js';

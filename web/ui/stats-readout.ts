@@ -4,7 +4,7 @@
 import { motionStats } from '../design/stats.js';
 import type { MotionStats } from '../design/stats.js';
 import { framesFromFlat } from '../design/trajectory.js';
-import type { PackedTrajectory } from '../worker/protocol.js';
+import type { PackedTrajectory } from '../design/view-model.js';
 
 /** A length for reading: centimetres under a metre, metres above. */
 function distance(m: number): string {

@@ -4,10 +4,6 @@ import type { Design, FieldName, HistoryEntry } from '../design/types.js';
 import type { Loaded, MeshSummary, PreviewSnapshot, Snapshot } from '../design/view-model.js';
 import type { ImportOptions } from '../engine/mesh-import.js';
 
-// The views' types live in design/view-model.ts; re-exported for the modules that still
-// import them from here.
-export type * from '../design/view-model.js';
-
 /** An imported mesh this browser keeps (the autosave's), for a link that names it. */
 export interface LocalMesh {
   name: string;

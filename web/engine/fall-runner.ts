@@ -8,7 +8,7 @@ import { SIM_OFFSETS } from '../design/sim-layout.js';
 import { FRAME_OFFSETS, FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design, InitialState } from '../design/types.js';
 import { packSimulation } from '../design/layout-values.js';
-import { flat } from '../engine/fields.js';
+import { flat } from './fields.js';
 
 /** Where a fall touched the ground: the centre of mass (world, m) and the time (s). */
 export interface GroundHit {

@@ -8,12 +8,12 @@ import type { Design } from '../design/types.js';
 import { contactVertices } from '../engine/body-mesh.js';
 import type { AssetSource } from '../engine/preset-library.js';
 import { buildPreset } from '../engine/preset-library.js';
-import { appendEntries, paramsEntryFor } from './append.js';
-import { FallRunner, groundHit } from './fall.js';
-import { regionAround } from './field-regions.js';
-import { followPath } from './follow.js';
-import { solveLanding } from './land.js';
-import type { TargetPath } from './path-csv.js';
+import { appendEntries, paramsEntryFor } from '../steer/append.js';
+import { FallRunner, groundHit } from '../engine/fall-runner.js';
+import { regionAround } from '../steer/field-regions.js';
+import { followPath } from '../steer/follow.js';
+import { solveLanding } from '../steer/land.js';
+import type { TargetPath } from '../steer/path-csv.js';
 
 function median(values: number[]): number {
   const s = [...values].sort((a, b) => a - b);

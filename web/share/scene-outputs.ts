@@ -4,8 +4,8 @@
 // .glb (share/scene-gltf.ts).
 import { jsonNumber, writeJson } from '../design/json-writer.js';
 import { trajectoryToCsv, TRAJECTORY_CSV_HEADER } from '../design/trajectory.js';
-import { sceneToGlb } from '../share/scene-gltf.js';
-import type { SceneObject, SceneRun } from './run.js';
+import { sceneToGlb } from './scene-gltf.js';
+import type { SceneObject, SceneRun } from '../scene/run.js';
 
 /** One object's entry of the result JSON. */
 function objectEntry({ draw, keys, trajectory }: SceneObject) {
