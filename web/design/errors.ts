@@ -17,3 +17,9 @@ export class InputError extends Error {
     return new InputError(path === '' ? detail : `${path}: ${detail}`, path);
   }
 }
+
+/** The text of an error for a person: its message without a stack. */
+export function describeError(error: unknown): string {
+  if (error instanceof Error) return error.message;
+  return String(error);
+}

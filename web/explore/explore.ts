@@ -9,8 +9,8 @@ import { Vector3 } from 'three';
 import { FRAME_OFFSETS } from '../design/trajectory.js';
 import type { Snapshot } from '../design/view-model.js';
 import type { Progress } from '../steer/budget.js';
-import type { App } from '../ui/app.js';
-import { describeError } from '../ui/messages.js';
+import { describeError } from '../design/errors.js';
+import type { EditorHost } from '../host/editor-host.js';
 import { checkPathStart, parseTargetPath } from '../steer/path-csv.js';
 import './explore.css';
 import { adoptionSet } from './ensemble-worlds.js';
@@ -28,9 +28,7 @@ import type {
 } from './solve-protocol.js';
 import { groundPoint, SteerMarks, viewRay } from './steer-marks.js';
 import { VariationsOverlay } from './variations-overlay.js';
-import { element } from '../ui/mesh-import-dialog.js';
-import { button, fileInput as makeFileInput } from '../ui/share-actions.js';
-import type { ShareActions } from '../ui/share-actions.js';
+import { button, element, fileInput as makeFileInput } from '../dom/dom.js';
 
 export const ENSEMBLE_COUNT = 32;
 /** ms after the last change before the worlds are worked out again. */
@@ -92,11 +90,8 @@ export class Explore {
     fileInput: HTMLInputElement;
   };
 
-  constructor(
-    private readonly app: App,
-    share: ShareActions,
-  ) {
-    const view = app.preview.view;
+  constructor(private readonly host: EditorHost) {
+    const view = host.preview.view;
     this.overlay = new VariationsOverlay(view);
     this.marks = new SteerMarks(view);
     this.spread = {
@@ -202,7 +197,7 @@ export class Explore {
       const v = Number(seed.value);
       if (!Number.isInteger(v) || v < 0 || v >= 2 ** 32) {
         seed.value = String(this.spread.seed);
-        app.messages.error('The seed must be a whole number from 0 to 4294967295.');
+        host.messages.error('The seed must be a whole number from 0 to 4294967295.');
         return;
       }
       this.spread.seed = v;
@@ -246,16 +241,16 @@ export class Explore {
     this.installPointer();
     this.installDrop();
     // "Follow path…" in the File menu too.
-    share.addMenuItems(
-      share.menuItem(
+    host.fileMenu.addMenuItems(
+      host.fileMenu.menuItem(
         'follow-path-menu',
         'Follow path…',
         'Fit the design to follow a target path (CSV)',
         () => this.ui.fileInput.click(),
       ),
     );
-    app.snapshotListeners.push((s) => this.snapshotShown(s));
-    app.playback.onChange(() => this.plots.setPlayhead(app.playback.time));
+    host.onSnapshot((s) => this.snapshotShown(s));
+    host.playback.onChange(() => this.plots.setPlayhead(host.playback.time));
   }
 
   // ---- Variations -------------------------------------------------------------------------
@@ -321,7 +316,7 @@ export class Explore {
         `90% within ${cm(answer.spread.radius_90)} · ${answer.ms.toFixed(0)} ms`;
     } catch (error) {
       if (!(error instanceof SolveCancelledError)) {
-        this.app.messages.error(`Variations: ${describeError(error)}`);
+        this.host.messages.error(`Variations: ${describeError(error)}`);
       }
       this.ui.readout.textContent = '';
     } finally {
@@ -335,13 +330,13 @@ export class Explore {
     const ensemble = this.ensemble;
     if (!ensemble || i < 0 || i >= ensemble.answer.count) return false;
     if (i === 0) {
-      this.app.messages.info('That is the design’s own fall.');
+      this.host.messages.info('That is the design’s own fall.');
       return false;
     }
     const entries = [{ op: 'params' as const, set: adoptionSet(ensemble.answer, i) }];
     const committed = await this.commit(entries, ensemble.basis, 'Could not adopt the variation: ');
     if (committed) {
-      this.app.messages.info(`Adopted variation ${i}'s start (undo gives the previous one back).`);
+      this.host.messages.info(`Adopted variation ${i}'s start (undo gives the previous one back).`);
     }
     return committed;
   }
@@ -352,7 +347,7 @@ export class Explore {
     if (on && this.drawArmed) this.armDraw(false);
     this.landArmed = on;
     this.ui.land.setAttribute('aria-pressed', String(on));
-    this.app.preview.view.container.classList.toggle('explore-aiming', on);
+    this.host.preview.view.container.classList.toggle('explore-aiming', on);
     if (on) this.showWholeFall();
     if (on) this.status('Click on the ground where it should land (Esc: stop).');
     else this.status('');
@@ -361,7 +356,7 @@ export class Explore {
   /** Solves for a start that lands at (x, z) (and at `time`, s, where given). */
   async landAt(x: number, z: number, time?: number): Promise<LandAnswer | null> {
     if (this.steering) {
-      this.app.messages.error('A solve is under way: wait for it or cancel it first.');
+      this.host.messages.error('A solve is under way: wait for it or cancel it first.');
       return null;
     }
     const input = await this.solveInput('Land here');
@@ -379,19 +374,19 @@ export class Explore {
       const closest = answer.landing
         ? `the closest landing found is (${answer.landing.x.toFixed(3)}, ${answer.landing.z.toFixed(3)}) m at ${answer.landing.t.toFixed(2)} s, ${(100 * answer.miss).toFixed(1)} cm off${answer.timeMiss !== null ? ` and ${answer.timeMiss.toFixed(2)} s from the time` : ''}`
         : 'no fall found touches the ground';
-      this.app.messages.error(
+      this.host.messages.error(
         `Cannot land at ${at} with tilt, spin, throw and gust seed in their ranges: ${closest}. Nothing changed.`,
       );
       return answer;
     }
     const notes = answer.notes.length ? ` (${answer.notes.join('; ')})` : '';
     if (!answer.set) {
-      this.app.messages.info(`It already lands at ${at}: nothing to change.${notes}`);
+      this.host.messages.info(`It already lands at ${at}: nothing to change.${notes}`);
       return answer;
     }
     const committed = await this.commit([{ op: 'params', set: answer.set }], input.basis);
     if (committed) {
-      this.app.messages.info(
+      this.host.messages.info(
         `Lands at ${at}, ${(100 * answer.miss).toFixed(1)} cm off, in ${answer.evaluations} falls (one undoable step).${notes}`,
       );
     }
@@ -402,7 +397,7 @@ export class Explore {
 
   async followFile(file: File): Promise<FollowAnswer | null> {
     if (file.size > MAX_PATH_BYTES) {
-      this.app.messages.error(
+      this.host.messages.error(
         `${file.name}: larger than ${MAX_PATH_BYTES / 2 ** 20} MB; the design is unchanged.`,
       );
       return null;
@@ -413,7 +408,7 @@ export class Explore {
   /** Fits the design so its fall follows the path in `csv` (formats.md's columns). */
   async followText(csv: string, name = 'path.csv'): Promise<FollowAnswer | null> {
     if (this.steering) {
-      this.app.messages.error('A solve is under way: wait for it or cancel it first.');
+      this.host.messages.error('A solve is under way: wait for it or cancel it first.');
       return null;
     }
     const input = await this.solveInput(`Follow ${name}`);
@@ -428,7 +423,7 @@ export class Explore {
     const cm = (m: number) => `${(100 * m).toFixed(1)} cm`;
     const committed = await this.commit(answer.entries, input.basis);
     if (committed) {
-      this.app.messages.info(
+      this.host.messages.info(
         `Following ${name}: RMS ${cm(answer.rmsBefore)} → ${cm(answer.rmsAfter)}, ` +
           `${answer.entries.length} history entries (one undo step), ${answer.evaluations} falls.`,
       );
@@ -449,7 +444,7 @@ export class Explore {
     if (!on && this.stroke) this.endStroke(false);
     this.drawArmed = on;
     this.ui.draw.setAttribute('aria-pressed', String(on));
-    this.app.preview.view.container.classList.toggle('explore-aiming', on);
+    this.host.preview.view.container.classList.toggle('explore-aiming', on);
     if (on) this.showWholeFall();
     if (on) this.status('Drag down from where it starts to draw its path (Esc: stop).');
     else this.status('');
@@ -457,14 +452,14 @@ export class Explore {
 
   /** A left press over the preview with "Draw path" on: a stroke starts, orbiting stops. */
   private beginStroke(e: PointerEvent): void {
-    const snapshot = this.app.snapshot;
+    const snapshot = this.host.snapshot;
     const trajectory = snapshot?.trajectory;
     if (!snapshot || !trajectory || trajectory.frameCount < 1) return;
-    const camera = this.app.preview.view.camera;
+    const camera = this.host.preview.view.camera;
     const look = camera.getWorldDirection(new Vector3());
     const normal = facingNormal([look.x, look.y, look.z]);
     if (!normal) {
-      this.app.messages.error(
+      this.host.messages.error(
         'The camera looks straight down: orbit it to look at the fall from the side to draw its path.',
       );
       return;
@@ -472,7 +467,7 @@ export class Explore {
     const f = trajectory.frames;
     const p = FRAME_OFFSETS.position; // the first frame's
     const start: Vec3 = [f[p], f[p + 1], f[p + 2]];
-    const orbit = this.app.preview.orbit;
+    const orbit = this.host.preview.orbit;
     this.stroke = {
       pointerId: e.pointerId,
       points: [],
@@ -482,7 +477,7 @@ export class Explore {
     };
     orbit.enabled = false;
     try {
-      this.app.preview.view.surface.setPointerCapture(e.pointerId);
+      this.host.preview.view.surface.setPointerCapture(e.pointerId);
     } catch {
       // No capture (a synthetic event): the stroke still follows moves over the preview.
     }
@@ -490,7 +485,7 @@ export class Explore {
     this.extendStroke(e);
     // Pressed on the body's start: the path starts there (the release point kept).
     const at = this.viewPoint(e);
-    const s = this.app.preview.view.toScreen(new Vector3(...start));
+    const s = this.host.preview.view.toScreen(new Vector3(...start));
     if (Math.hypot(at.x - s.x, at.y - s.y) <= START_SNAP) {
       this.stroke.points[0] = this.stroke.start;
     }
@@ -501,7 +496,7 @@ export class Explore {
     const stroke = this.stroke;
     if (!stroke) return;
     const at = this.viewPoint(e);
-    const { origin: o, direction: d } = viewRay(this.app.preview.view, at.x, at.y);
+    const { origin: o, direction: d } = viewRay(this.host.preview.view, at.x, at.y);
     const p = rayOnPlane([o.x, o.y, o.z], [d.x, d.y, d.z], stroke.start, stroke.normal);
     if (!p) return;
     stroke.points.push(p);
@@ -513,8 +508,8 @@ export class Explore {
     const stroke = this.stroke;
     if (!stroke) return;
     this.stroke = null;
-    this.app.preview.orbit.enabled = stroke.orbitWas;
-    const surface = this.app.preview.view.surface;
+    this.host.preview.orbit.enabled = stroke.orbitWas;
+    const surface = this.host.preview.view.surface;
     if (surface.hasPointerCapture(stroke.pointerId)) {
       surface.releasePointerCapture(stroke.pointerId);
     }
@@ -527,14 +522,14 @@ export class Explore {
 
   /** The drawn points timed by the current fall, checked as a CSV is, and followed. */
   async followStroke(points: readonly Vec3[]): Promise<FollowAnswer | null> {
-    const snapshot = this.app.snapshot;
+    const snapshot = this.host.snapshot;
     if (!snapshot) return null;
     const ground = snapshot.params.sim.ground;
     const t = snapshot.trajectory;
     const sketch = sketchPath(points, heightClock(t.frames, t.frameCount), { ground });
     if (!sketch.ok) {
       this.marks.setPath(null);
-      this.app.messages.error(sketch.message);
+      this.host.messages.error(sketch.message);
       return null;
     }
     const csv = pathCsv(sketch.rows);
@@ -542,7 +537,7 @@ export class Explore {
       checkPathStart(parseTargetPath(csv, 'drawn path'), ground, 'drawn path');
     } catch (error) {
       this.marks.setPath(null);
-      this.app.messages.error(`${describeError(error)}. The design is unchanged.`);
+      this.host.messages.error(`${describeError(error)}. The design is unchanged.`);
       return null;
     }
     this.lastSketch = sketch.rows;
@@ -570,9 +565,9 @@ export class Explore {
       return await job.promise;
     } catch (error) {
       if (error instanceof SolveCancelledError) {
-        this.app.messages.info(`${what}: cancelled; nothing changed.`);
+        this.host.messages.info(`${what}: cancelled; nothing changed.`);
       } else {
-        this.app.messages.error(`${what}: ${describeError(error)}. The design is unchanged.`);
+        this.host.messages.error(`${what}: ${describeError(error)}. The design is unchanged.`);
       }
       this.marks.setTarget(null);
       return null;
@@ -593,11 +588,11 @@ export class Explore {
     failed = '',
   ): Promise<boolean> {
     try {
-      const snapshot = await this.app.client.call('commitEntries', { entries, basis });
-      this.app.applyAnswer(Promise.resolve(snapshot));
+      const snapshot = await this.host.client.call('commitEntries', { entries, basis });
+      this.host.applyAnswer(Promise.resolve(snapshot));
       return true;
     } catch (error) {
-      this.app.messages.error(`${failed}${describeError(error)}`);
+      this.host.messages.error(`${failed}${describeError(error)}`);
       return false;
     }
   }
@@ -605,9 +600,9 @@ export class Explore {
   /** The design at the cursor from the core worker (null, with a message, on a failure). */
   private async solveInput(what: string): Promise<SolveInput | null> {
     try {
-      return await this.app.client.call('solveInput', {});
+      return await this.host.client.call('solveInput', {});
     } catch (error) {
-      this.app.messages.error(`${what}: ${describeError(error)}. The design is unchanged.`);
+      this.host.messages.error(`${what}: ${describeError(error)}. The design is unchanged.`);
       return null;
     }
   }
@@ -620,11 +615,11 @@ export class Explore {
 
   /** The camera frames the whole fall (the playback bar's "follow" box unticked with it). */
   private showWholeFall(): void {
-    if (!this.app.preview.follow) return;
+    if (!this.host.preview.follow) return;
     const boxes = document.querySelectorAll<HTMLInputElement>('#playback label input');
     const follow = [...boxes].find((b) => b.parentElement?.textContent?.trim() === 'follow');
     if (follow) follow.click();
-    else this.app.preview.setFollow(false);
+    else this.host.preview.setFollow(false);
   }
 
   private status(text: string): void {
@@ -633,12 +628,12 @@ export class Explore {
 
   /** A pointer's position in the preview's CSS px. */
   private viewPoint(e: PointerEvent): { x: number; y: number } {
-    const r = this.app.preview.view.container.getBoundingClientRect();
+    const r = this.host.preview.view.container.getBoundingClientRect();
     return { x: e.clientX - r.left, y: e.clientY - r.top };
   }
 
   private installPointer(): void {
-    const view = this.app.preview.view;
+    const view = this.host.preview.view;
     const surface = view.surface;
     let down: { x: number; y: number } | null = null;
     surface.addEventListener('pointerdown', (e) => {
@@ -691,16 +686,16 @@ export class Explore {
   }
 
   private async clickGround(x: number, y: number): Promise<void> {
-    const ground = this.app.snapshot?.params.sim.ground ?? 0;
-    const hit = groundPoint(this.app.preview.view, x, y, ground);
+    const ground = this.host.snapshot?.params.sim.ground ?? 0;
+    const hit = groundPoint(this.host.preview.view, x, y, ground);
     if (!hit || Math.abs(hit.x) > GROUND_HALF || Math.abs(hit.z) > GROUND_HALF) {
-      this.app.messages.error('That point is not on the ground: click on the ground plane.');
+      this.host.messages.error('That point is not on the ground: click on the ground plane.');
       return;
     }
     const text = this.ui.landTime.value.trim();
     const time = text === '' ? undefined : Number(text);
     if (time !== undefined && !(Number.isFinite(time) && time > 0)) {
-      this.app.messages.error(`Landing time "${text}": a positive number of seconds, or empty.`);
+      this.host.messages.error(`Landing time "${text}": a positive number of seconds, or empty.`);
       return;
     }
     this.armLand(false);
@@ -708,7 +703,7 @@ export class Explore {
   }
 
   private installDrop(): void {
-    const container = this.app.preview.view.container;
+    const container = this.host.preview.view.container;
     container.addEventListener('dragover', (e) => {
       if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
     });

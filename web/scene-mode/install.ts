@@ -1,7 +1,6 @@
 // The scene mode put into the editor (start-editor.ts calls this once the first design is
 // open), with the tests' window on it in the test build (window.__hedgehogScene).
-import type { App } from '../ui/app.js';
-import type { ShareActions } from '../ui/share-actions.js';
+import type { EditorHost } from '../host/editor-host.js';
 import { SceneMode } from './scene-mode.js';
 
 export interface SceneTestHook {
@@ -42,8 +41,8 @@ declare global {
   }
 }
 
-export function installSceneMode(app: App, share: ShareActions): SceneMode {
-  const mode = new SceneMode(app, share);
+export function installSceneMode(host: EditorHost): SceneMode {
+  const mode = new SceneMode(host);
   if (__HEDGEHOG_TEST_HOOKS__) {
     const page = (p: { x: number; y: number } | null) => {
       if (!p) return null;

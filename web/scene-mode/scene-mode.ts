@@ -28,14 +28,12 @@ import {
   sceneLinkFromFragment,
   sceneLinkUrl,
 } from '../share/scene-link.js';
-import type { App } from '../ui/app.js';
-import { describeError } from '../ui/messages.js';
-import type { ShareActions } from '../ui/share-actions.js';
-import { button, fileInput } from '../ui/share-actions.js';
+import { describeError } from '../design/errors.js';
+import { button, download, fileInput, fileStem } from '../dom/dom.js';
+import type { EditorHost } from '../host/editor-host.js';
 import { ScenePanel, valueAtPath } from './scene-panel.js';
 import { SceneCancelled, ScenePool } from './scene-pool.js';
 import { SceneView } from './scene-view.js';
-import { download, fileStem } from '../ui/download.js';
 
 /** Where the scene is autosaved (its link). */
 export const SCENE_AUTOSAVE_KEY = 'hedgehog.scene.v1';
@@ -111,16 +109,13 @@ export class SceneMode {
   private readonly transport: HTMLElement;
   private lastTick = 0;
 
-  constructor(
-    private readonly app: App,
-    private readonly share: ShareActions,
-  ) {
+  constructor(private readonly host: EditorHost) {
     const previewSection = byId('preview-view').parentElement!;
     const container = document.createElement('div');
     container.className = 'view scene-view scene-off';
     container.id = 'scene-view';
     previewSection.insertBefore(container, byId('playback'));
-    this.view = new SceneView(container, app.stage);
+    this.view = new SceneView(container, host.stage);
     this.transport = this.buildTransport();
     previewSection.append(this.transport);
     this.panel = new ScenePanel(
@@ -161,8 +156,8 @@ export class SceneMode {
     this.installKeys();
     // A scene file dropped or opened (with the design files it names) opens as the scene;
     // other files go on to the editor as before.
-    this.share.addFilesHandler((files) => this.openFiles(files));
-    this.chainSaved();
+    this.host.drops.addFilesHandler((files) => this.openFiles(files));
+    this.followSaved();
     this.changed(this.doc.file, false);
     requestAnimationFrame((t) => this.tick(t));
   }
@@ -199,13 +194,13 @@ export class SceneMode {
       }
     }
     if (on) {
-      this.app.playback.playing = false;
+      this.host.playback.playing = false;
       this.view.view.markDirty();
       if (this.doc.file.designs.length > 0 && this.runFile !== this.doc.committed)
         void this.simulate();
     } else {
       this.playback.playing = false;
-      this.app.preview.view.markDirty();
+      this.host.preview.view.markDirty();
     }
   }
 
@@ -226,7 +221,7 @@ export class SceneMode {
       return true;
     } catch (error) {
       const reason = error instanceof InputError ? error.message : describeError(error);
-      this.app.messages.error(`${reason}. The scene is unchanged.`);
+      this.host.messages.error(`${reason}. The scene is unchanged.`);
       this.doc.cancelPreview();
       this.panel.show(this.doc.file, this.doc);
       return false;
@@ -251,11 +246,11 @@ export class SceneMode {
 
   private async addCurrent(): Promise<void> {
     try {
-      const { design } = await this.app.client.getDesign();
+      const { design } = await this.host.client.getDesign();
       this.addDesign(design, `added ${design.name}`);
       this.link(this.doc.committed.designs.length - 1, design);
     } catch (error) {
-      this.app.messages.error(`The design could not be added: ${describeError(error)}`);
+      this.host.messages.error(`The design could not be added: ${describeError(error)}`);
     }
   }
 
@@ -263,7 +258,7 @@ export class SceneMode {
     try {
       this.addDesign(await this.pool.presetDesign(name), `added preset ${name}`);
     } catch (error) {
-      this.app.messages.error(`The preset ${name} could not be added: ${describeError(error)}`);
+      this.host.messages.error(`The preset ${name} could not be added: ${describeError(error)}`);
     }
   }
 
@@ -272,7 +267,7 @@ export class SceneMode {
       const raw = parseJsonText(await file.text(), 'design') as unknown as Design;
       this.addDesign(raw, `added ${file.name}`);
     } catch (error) {
-      this.app.messages.error(`${file.name}: ${describeError(error)}. The scene is unchanged.`);
+      this.host.messages.error(`${file.name}: ${describeError(error)}. The scene is unchanged.`);
     }
   }
 
@@ -289,15 +284,15 @@ export class SceneMode {
     const entry = this.doc.committed.designs[j];
     if (!entry) return;
     try {
-      const loaded = await this.app.client.openDesign(entry.design);
-      this.app.open(loaded);
-      this.app.showPresetOf(entry.design);
+      const loaded = await this.host.client.openDesign(entry.design);
+      this.host.open(loaded);
+      this.host.showPresetOf(entry.design);
       this.link(j, entry.design);
-      this.app.messages.info(
+      this.host.messages.info(
         `Editing design ${j + 1} (${entry.design.name}) of the scene: each finished edit re-simulates the scene.`,
       );
     } catch (error) {
-      this.app.messages.error(`The design could not be opened: ${describeError(error)}`);
+      this.host.messages.error(`The design could not be opened: ${describeError(error)}`);
     }
   }
 
@@ -306,12 +301,8 @@ export class SceneMode {
   }
 
   /** Every finished edit of the hedgehogs: the linked scene design follows it. */
-  private chainSaved(): void {
-    const previous = this.app.onSaved;
-    this.app.onSaved = (design, cursor) => {
-      previous?.(design, cursor);
-      this.designSaved(atCursor(design, cursor));
-    };
+  private followSaved(): void {
+    this.host.onSaved((design, cursor) => this.designSaved(atCursor(design, cursor)));
   }
 
   private designSaved(design: Design): void {
@@ -340,7 +331,7 @@ export class SceneMode {
     clearTimeout(this.resimTimer);
     const file = this.doc.committed;
     if (file.designs.length === 0) {
-      this.app.messages.error('The scene has no design yet: add the current design first.');
+      this.host.messages.error('The scene has no design yet: add the current design first.');
       return false;
     }
     const id = ++this.runId;
@@ -360,7 +351,7 @@ export class SceneMode {
         `${file.count} objects in ${(this.lastRunMs / 1000).toFixed(2)} s on ${this.pool.size} workers` +
           (diverged ? ` · ${diverged} diverged` : ''),
       );
-      for (const note of run.prepared.notes) this.app.messages.info(note);
+      for (const note of run.prepared.notes) this.host.messages.info(note);
       return true;
     } catch (error) {
       if (id !== this.runId) return false;
@@ -368,7 +359,7 @@ export class SceneMode {
         this.panel.idle('Cancelled: the bodies shown are of the last finished run.');
       else {
         this.panel.idle('The scene could not be simulated.');
-        this.app.messages.error(`The scene could not be simulated: ${describeError(error)}`);
+        this.host.messages.error(`The scene could not be simulated: ${describeError(error)}`);
       }
       return false;
     } finally {
@@ -452,7 +443,7 @@ export class SceneMode {
         download(`${stem}.scene-result.json`, sceneResultJson(run), 'application/json');
       else download(`${stem}.csv`, sceneResultCsv(run), 'text/csv');
     } catch (error) {
-      this.app.messages.error(`The scene export failed: ${describeError(error)}`);
+      this.host.messages.error(`The scene export failed: ${describeError(error)}`);
     }
   }
 
@@ -474,7 +465,7 @@ export class SceneMode {
     for (const file of files) if (await isSceneFile(file)) scenes.push(file);
     if (scenes.length === 0) return false;
     if (scenes.length > 1) {
-      this.app.messages.error(
+      this.host.messages.error(
         `${scenes.map((f) => f.name).join(', ')} are all scene files: open one scene at a ` +
           `time, with the design files it names. The scene is unchanged.`,
       );
@@ -507,7 +498,7 @@ export class SceneMode {
 
   private refusedScene(fileName: string, error: unknown): void {
     const reason = error instanceof InputError ? error.message : describeError(error);
-    this.app.messages.error(
+    this.host.messages.error(
       `${fileName} is not a scene this editor can open: ${reason}. The scene is unchanged.`,
     );
   }
@@ -523,7 +514,7 @@ export class SceneMode {
     if (!this.tryChange(`opened ${fileName}`, () => file)) return false;
     this.linked = null;
     this.setActive(true);
-    this.app.messages.info(`Opened the scene ${fileName}${opened}.`);
+    this.host.messages.info(`Opened the scene ${fileName}${opened}.`);
     return true;
   }
 
@@ -537,18 +528,18 @@ export class SceneMode {
 
   async copyLink(): Promise<void> {
     if (this.doc.committed.designs.length === 0) {
-      this.app.messages.error('The scene has no design yet: there is nothing to link.');
+      this.host.messages.error('The scene has no design yet: there is nothing to link.');
       return;
     }
     let url: string;
     try {
       url = sceneLinkUrl(location.href, await this.linkText());
     } catch (error) {
-      this.app.messages.error(`No scene link could be made: ${describeError(error)}`);
+      this.host.messages.error(`No scene link could be made: ${describeError(error)}`);
       return;
     }
-    const { kb, copied } = await this.share.putLink(url);
-    this.app.messages.info(
+    const { kb, copied } = await this.host.putLink(url);
+    this.host.messages.info(
       copied
         ? `Scene link copied (${kb} KB): the settings and every design with its history.`
         : `The scene link (${kb} KB) is in the address bar.`,
@@ -559,7 +550,7 @@ export class SceneMode {
   async openLink(text: string, autosaved = false): Promise<boolean> {
     const decoded = decodeSceneLink(text);
     if (!decoded.ok) {
-      if (!autosaved) this.app.messages.error(`${decoded.message} The scene is unchanged.`);
+      if (!autosaved) this.host.messages.error(`${decoded.message} The scene is unchanged.`);
       return false;
     }
     const { settings, designs } = decoded.content;
@@ -577,7 +568,7 @@ export class SceneMode {
       return true;
     } catch (error) {
       if (!autosaved) {
-        this.app.messages.error(
+        this.host.messages.error(
           `This scene link cannot be opened: ${describeError(error)}. The scene is unchanged.`,
         );
       }
@@ -610,7 +601,7 @@ export class SceneMode {
         void this.openFiles(files).then((taken) => {
           if (!taken) {
             const names = files.map((f) => f.name).join(', ');
-            this.app.messages.error(
+            this.host.messages.error(
               `${names}: no scene file (a scene file names "format": "hedgehog-scene"). The scene is unchanged.`,
             );
           }
@@ -619,8 +610,8 @@ export class SceneMode {
       true,
     );
     const item = (id: string, label: string, title: string, run: () => void) =>
-      this.share.menuItem(id, label, title, run);
-    this.share.addMenuItems(
+      this.host.fileMenu.menuItem(id, label, title, run);
+    this.host.fileMenu.addMenuItems(
       document.createElement('hr'),
       input,
       item(
@@ -718,7 +709,7 @@ export class SceneMode {
    * counted), one after the other.
    */
   measurePlayFps(frames: number): number {
-    const renderer = this.app.stage.renderer;
+    const renderer = this.host.stage.renderer;
     const view = this.view.view;
     const gl = renderer.getContext();
     const pixel = new Uint8Array(4);

@@ -5,7 +5,7 @@
 import type { SceneFile } from '../scene/scene-document.js';
 import { MAX_SCENE_COUNT } from '../scene/scene.js';
 import { VARIATION_LIMITS } from '../scene/validate.js';
-import { fileInput } from '../ui/share-actions.js';
+import { element as el, fileInput } from '../dom/dom.js';
 import { DESIGN_COLOURS } from './scene-view.js';
 
 /** A setting's key path in the scene file (`emitter.center.1`) and its new value. */
@@ -38,16 +38,6 @@ interface NumberField {
   unit?: string;
   slider?: boolean;
 }
-
-const el = <K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Record<string, unknown> = {},
-  ...children: (Node | string)[]
-): HTMLElementTagNameMap[K] => {
-  const e = Object.assign(document.createElement(tag), props) as HTMLElementTagNameMap[K];
-  e.append(...children);
-  return e;
-};
 
 /** The value at a key path of the scene file. */
 export function valueAtPath(file: SceneFile, path: string): unknown {

@@ -20,9 +20,12 @@ import type { CoreClient } from '../worker/client.js';
 import type { Loaded, PreviewSnapshot, Snapshot } from '../design/view-model.js';
 import { withPreview } from '../design/view-model.js';
 import { HistoryList } from './history-list.js';
-import { describeError, Messages } from './messages.js';
+import { describeError } from '../design/errors.js';
+import type { EditorHost, SavedListener } from '../host/editor-host.js';
+import { Messages } from './messages.js';
 import type { ParamSet } from './parameters-panel.js';
 import { ParametersPanel } from './parameters-panel.js';
+import { ShareActions } from './share-actions.js';
 import { HELP, installShortcuts } from './shortcuts.js';
 import { splitter } from './splitter.js';
 import { StatsReadout } from './stats-readout.js';
@@ -32,7 +35,7 @@ const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) 
 /** λ slider position x ↔ λ = 10^x (the fit's regularisation spans decades). */
 const lambdaOf = (x: number) => Math.round(10 ** x * 1e4) / 1e4;
 
-export class App {
+export class App implements EditorHost {
   /** The one WebGL renderer every view draws with. */
   readonly stage = new Stage();
   readonly panels: Record<FieldName, HedgehogPanel>;
@@ -57,8 +60,9 @@ export class App {
   private backup: { design: Design; cursor: number } | null = null;
   private backupTimer: ReturnType<typeof setTimeout> | undefined;
   restarts = 0;
-  /** Called with every finished state's design copy (autosave), and after a preset loads. */
-  onSaved: ((design: Design, cursor: number) => void) | null = null;
+  /** Called with every finished state's design copy (autosave, the scene mode). */
+  private readonly savedListeners: SavedListener[] = [];
+  /** Called after a preset loads. */
   onPresetLoaded: ((name: string) => Promise<void>) | null = null;
   /** The mirror option: each stroke is applied also across the body's symmetry plane. */
   mirror = false;
@@ -70,7 +74,9 @@ export class App {
   private readonly body = new SharedBody();
   private measured = 0;
   /** Called with every snapshot shown (the explore views: web/explore). */
-  readonly snapshotListeners: ((snapshot: Snapshot) => void)[] = [];
+  private readonly snapshotListeners: ((snapshot: Snapshot) => void)[] = [];
+  /** Links, autosave, design files, exports; the File menu and the drop router. */
+  readonly share: ShareActions;
 
   constructor(private readonly startClient: () => CoreClient) {
     this.client = this.attach(startClient());
@@ -140,7 +146,28 @@ export class App {
       },
       help: () => (byId('help').hidden = !byId('help').hidden),
     });
+    this.share = new ShareActions(this);
     requestAnimationFrame((t) => this.animate(t));
+  }
+
+  get fileMenu(): ShareActions {
+    return this.share;
+  }
+
+  get drops(): ShareActions {
+    return this.share;
+  }
+
+  putLink(url: string): Promise<{ kb: string; copied: boolean }> {
+    return this.share.putLink(url);
+  }
+
+  onSnapshot(listener: (snapshot: Snapshot) => void): void {
+    this.snapshotListeners.push(listener);
+  }
+
+  onSaved(listener: SavedListener): void {
+    this.savedListeners.push(listener);
   }
 
   /** Opens preset `name`; `requested`: its request to the worker, if already sent. */
@@ -226,7 +253,7 @@ export class App {
         (copy) => {
           if (client !== this.client) return;
           this.backup = copy;
-          this.onSaved?.(copy.design, copy.cursor);
+          for (const listener of this.savedListeners) listener(copy.design, copy.cursor);
         },
         () => undefined,
       );

@@ -6,19 +6,8 @@ import {
   DEFAULT_DENSITY,
   type ImportOptions,
 } from '../engine/mesh-import.js';
+import { element } from '../dom/dom.js';
 import type { MeshSummary } from '../design/view-model.js';
-
-/** An element with its properties set and its children appended (explore.ts uses it too). */
-export function element<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> = {},
-  ...children: (Node | string)[]
-): HTMLElementTagNameMap[K] {
-  const node = document.createElement(tag);
-  Object.assign(node, props);
-  node.append(...children);
-  return node;
-}
 
 function size(x: number): string {
   return String(+x.toPrecision(3));

@@ -36,9 +36,3 @@ export class Messages {
     this.timer = setTimeout(() => this.hide(), info ? 4000 : 12000);
   }
 }
-
-/** The text of an error for a person: its message without a stack. */
-export function describeError(error: unknown): string {
-  if (error instanceof Error) return error.message;
-  return String(error);
-}

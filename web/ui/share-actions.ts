@@ -2,7 +2,7 @@
 // finished edit (localStorage), design files (save, open, drag and drop) and exports of the
 // fall (CSV, JSON, .glb). Text from a link or a file is data: shown with textContent only.
 import { DEFAULTS } from '../design/defaults.js';
-import { InputError } from '../design/errors.js';
+import { describeError, InputError } from '../design/errors.js';
 import { designToJson } from '../design/serialize.js';
 import { framesFromFlat, trajectoryToCsv, trajectoryToJson } from '../design/trajectory.js';
 import type { Trajectory } from '../design/trajectory.js';
@@ -14,10 +14,10 @@ import { motionToGlb } from '../share/gltf-export.js';
 import type { LinkContent, PresetOrigin } from '../design/presets.js';
 import { originFingerprint } from '../design/presets.js';
 import { decodeLink, encodeLink, linkFromFragment, linkUrl, presetNameOf } from '../share/link.js';
+import type { FilesHandler } from '../host/editor-host.js';
 import type { App } from './app.js';
 import { askMeshImportOptions } from './mesh-import-dialog.js';
-import { describeError } from './messages.js';
-import { download, fileStem } from './download.js';
+import { button, download, fileInput, fileStem } from '../dom/dom.js';
 
 /** Where the last finished edit is kept (a version-1 link and the time it was saved). */
 export const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
@@ -26,48 +26,6 @@ export const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
 const MESH_EXTENSIONS = /\.(obj|stl|gltf|glb|ply|fbx|3ds|dae|3mf|blend|usdz?|off|x3d|wrl)$/i;
 /** An imported mesh is autosaved beside the link when its JSON is at most this long. */
 const MAX_AUTOSAVED_MESH = 3_000_000;
-
-/**
- * Files opened together (a drop, a file picker): a handler that takes them returns true; one
- * that does not (they are not its kind) false, and the next is asked.
- */
-export type FilesHandler = (files: File[]) => Promise<boolean>;
-
-/** A hidden file input calling `open` with the files picked (the input is cleared). */
-export function fileInput(
-  id: string,
-  accept: string,
-  open: (files: File[]) => void,
-  multiple = false,
-): HTMLInputElement {
-  const input = document.createElement('input');
-  input.type = 'file';
-  input.accept = accept;
-  input.id = id;
-  input.hidden = true;
-  input.multiple = multiple;
-  input.addEventListener('change', () => {
-    const files = Array.from(input.files ?? []);
-    input.value = '';
-    if (files.length > 0) open(files);
-  });
-  return input;
-}
-
-/** A button running `run` when clicked. */
-export function button(
-  id: string,
-  label: string,
-  title: string,
-  run: (event: MouseEvent) => void,
-): HTMLButtonElement {
-  const b = document.createElement('button');
-  b.id = id;
-  b.textContent = label;
-  b.title = title;
-  b.addEventListener('click', run);
-  return b;
-}
 
 /** The autosave's copy of an imported mesh (links never hold one). */
 interface SavedMesh {

@@ -6,8 +6,8 @@ import { isPresetName } from '../design/presets.js';
 import { CoreClient } from '../worker/client.js';
 import { App } from './app.js';
 import { Explore, installExploreHook } from '../explore/explore.js';
-import { describeError } from './messages.js';
-import { AUTOSAVE_KEY, ShareActions } from './share-actions.js';
+import { describeError } from '../design/errors.js';
+import { AUTOSAVE_KEY } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
 import type { TestHook } from './test-hook.js';
 import { linkFromFragment } from '../share/link.js';
@@ -72,8 +72,8 @@ export async function startEditor(worker: CoreClient): Promise<void> {
   void app.stage.compile().then(() => performance.mark('hedgehog:shaders-compiled'));
   // The tests' window on the editor: only in the test build (left out of production).
   const hook: TestHook | null = __HEDGEHOG_TEST_HOOKS__ ? installTestHook(app) : null;
-  const share = new ShareActions(app);
-  const explore = new Explore(app, share);
+  const share = app.share;
+  const explore = new Explore(app);
   if (__HEDGEHOG_TEST_HOOKS__) installExploreHook(explore);
   app.onPresetLoaded = (name) => share.presetLoaded(name);
   const loading = document.getElementById('loading') as HTMLElement;
@@ -99,12 +99,12 @@ export async function startEditor(worker: CoreClient): Promise<void> {
   }
   performance.mark('hedgehog:design-loaded');
   // Autosave only from here on: a refused link or autosave is not written over yet.
-  app.onSaved = (design, cursor) => share.autosave(design, cursor);
+  app.onSaved((design, cursor) => share.autosave(design, cursor));
   loading.hidden = true;
   // The scene mode's code (a tenth of the editor's) loads after the first design is shown.
   try {
     const { installSceneMode } = await import('../scene-mode/install.js');
-    installSceneMode(app, share);
+    installSceneMode(app);
   } catch (error) {
     app.messages.error(`The scene mode failed to load: ${describeError(error)}`);
   }
