@@ -9,7 +9,7 @@ import { MAX_NESTING } from '../design/limits.js';
 import { isJsonObject } from '../design/readers.js';
 import { DEFAULTS } from '../design/defaults.js';
 import { valueAt } from '../design/layout-values.js';
-import type { Design, FieldEdit, HistoryEntry, Origin } from '../design/types.js';
+import type { Design, FieldEdit, HistoryEntry } from '../design/types.js';
 import { isParamsEntry } from '../design/types.js';
 import { parseDesign, PRESET_DEFAULT_KEYS, presetDefaultedKeys } from '../design/validate.js';
 import type { LinkContent, PresetOrigin } from '../design/presets.js';
