@@ -10,7 +10,7 @@ export interface FieldArrows {
   torque: Float64Array;
 }
 
-/** A fall as the core packs it: frameCount x 23 doubles in the CSV order of formats.md. */
+/** A fall as the core packs it: frameCount frames of FRAME_STRIDE doubles (FRAME_FIELDS). */
 export interface PackedTrajectory {
   frames: Float64Array;
   frameCount: number;

@@ -17,7 +17,6 @@ using namespace hedgehog;
 static_assert(int(RunEnd::kDuration) == HH_END_DURATION && int(RunEnd::kGround) == HH_END_GROUND &&
                   int(RunEnd::kDiverged) == HH_END_DIVERGED,
               "run ends match the API");
-static_assert(kFrameValues == HH_FRAME_VALUES, "frame layout matches the API");
 
 namespace {
 constexpr int kMaxDegree = 60;

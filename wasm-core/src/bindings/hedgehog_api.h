@@ -5,6 +5,7 @@
 #pragma once
 
 #include "bindings/sim_layout.h"
+#include "sim/frame_layout.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -79,9 +80,8 @@ int hh_arrows(int fitter, const double* A, double* C_out);
 // --- simulation (OmniAD loads, added mass, rotational lift and drag, gusts, RK4, ground) ----
 // params: HH_SIM_PARAMS doubles laid out as sim_layout.h says (generated from
 // web/design/sim-layout.ts: offsets HH_P_*, and per field its key path, range and default).
-enum { HH_FRAME_VALUES = 23 };
-// One frame is HH_FRAME_VALUES doubles, in the CSV order of formats.md:
-//   t, px py pz, qx qy qz qw, vx vy vz, wx wy wz, dx dy dz, fx fy fz (world), tx ty tz (body).
+// One frame is HH_FRAME_VALUES doubles, in the CSV order of formats.md, laid out as
+// sim/frame_layout.h says (generated from web/design/trajectory.ts FRAME_FIELDS: HH_FRAME_*).
 enum hh_sim_end { HH_END_DURATION = 0, HH_END_GROUND = 1, HH_END_DIVERGED = 2 };
 enum hh_sim_mode { HH_SIM_FAST = 0, HH_SIM_EXACT = 1 };
 // Frames a run of this duration and fps can produce (the buffer size for hh_simulate).

@@ -33,19 +33,19 @@ Divergence frame_check(const State& y, const Loads& l) {
   return Divergence::kNone;
 }
 
-// Writes one frame (formats.md order) of a state that passed frame_check.
+// Writes one frame (sim/frame_layout.h, formats.md order) of a state that passed frame_check.
 void write_frame(double t, const State& y, const Loads& l, double* out) {
-  out[0] = t;
+  out[HH_FRAME_T] = t;
   const auto put = [&](int at, const auto& v) {
     for (int i = 0; i < int(v.size()); ++i) out[at + i] = v[i];
   };
-  put(1, y.x);
-  put(4, y.q);
-  put(8, y.v);
-  put(11, y.w);
-  put(14, l.direction);
-  put(17, l.force);
-  put(20, l.torque);
+  put(HH_FRAME_POSITION, y.x);
+  put(HH_FRAME_ORIENTATION, y.q);
+  put(HH_FRAME_VELOCITY, y.v);
+  put(HH_FRAME_ANGULAR_VELOCITY, y.w);
+  put(HH_FRAME_WIND_DIRECTION, l.direction);
+  put(HH_FRAME_FORCE, l.force);
+  put(HH_FRAME_TORQUE, l.torque);
 }
 
 }  // namespace

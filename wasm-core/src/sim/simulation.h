@@ -22,12 +22,13 @@
 #include <string>
 
 #include "sim/dynamics.h"
+#include "sim/frame_layout.h"
 
 namespace hedgehog {
 
 enum class RunEnd { kDuration = 0, kGround = 1, kDiverged = 2 };
 
-constexpr int kFrameValues = 23;
+constexpr int kFrameValues = HH_FRAME_VALUES;  // generated from web/design/trajectory.ts
 constexpr double kMaxSpeed = 1e3;      // m/s: faster is `diverged`
 constexpr double kContactTol = 1e-10;  // m: the contact frame's lowest point vs the ground
 
