@@ -5,7 +5,8 @@
 import { isPresetName } from '../design/presets.js';
 import { CoreClient } from '../worker/client.js';
 import { App } from './app.js';
-import { Explore, installExploreHook } from '../explore/explore.js';
+import { Explore } from '../explore/explore.js';
+import { installExploreHook } from '../explore/explore-hook.js';
 import { describeError } from '../design/errors.js';
 import { AUTOSAVE_KEY } from './share-actions.js';
 import { installTestHook } from './test-hook.js';
