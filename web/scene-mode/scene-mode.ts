@@ -3,86 +3,33 @@
 // scene file is owned by a SceneDocument (web/scene/scene-document.ts: every change an undo
 // step, checked by the scene reader); the objects are simulated on the scene workers'
 // pool (scene-pool.ts) and played instanced (scene-view.ts); a clicked body shows its
-// design and its motion statistics, and editing that design re-simulates the scene. Scene
-// files (open, save, drop), exports (the CLI's writers), scene links (#s=…) and the
-// autosave are here too.
+// design and its motion statistics (selection-card.ts), and editing that design
+// re-simulates the scene (linked-design.ts). Scene files (open, save, drop), exports (the
+// CLI's writers), scene links (#s=…) and the autosave: scene-sharing.ts.
 import './scene-mode.css';
 import type { Design } from '../design/types.js';
-import { InputError } from '../design/errors.js';
+import { describeError, InputError } from '../design/errors.js';
 import { parseJsonText } from '../design/json-text.js';
-import { motionStats } from '../design/stats.js';
 import { PRESET_NAMES } from '../design/presets.js';
+import { button } from '../dom/dom.js';
+import type { EditorHost } from '../host/editor-host.js';
 import { Playback } from '../preview/playback.js';
 import { transportBar } from '../preview/playback-controls.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../share/scene-outputs.js';
 import type { SceneRun } from '../scene/run.js';
 import type { SceneFile, SceneFileDesign } from '../scene/scene-document.js';
-import { SceneDocument, sceneFileJson, withValue } from '../scene/scene-document.js';
-import { openedDesignFiles } from '../scene/design-files.js';
-import type { DesignFiles } from '../scene/validate.js';
-import { parseScene } from '../scene/validate.js';
-import { originFingerprint } from '../design/presets.js';
-import {
-  decodeSceneLink,
-  encodeSceneLink,
-  sceneLinkFromFragment,
-  sceneLinkUrl,
-} from '../share/scene-link.js';
-import { describeError } from '../design/errors.js';
-import { button, download, fileInput, fileStem } from '../dom/dom.js';
-import type { EditorHost } from '../host/editor-host.js';
+import { SceneDocument, withValue } from '../scene/scene-document.js';
+import { sceneLinkFromFragment } from '../share/scene-link.js';
+import { LinkedDesign } from './linked-design.js';
 import { ScenePanel, valueAtPath } from './scene-panel.js';
 import { SceneCancelled, ScenePool } from './scene-pool.js';
+import { SceneSharing } from './scene-sharing.js';
 import { SceneView } from './scene-view.js';
+import { selectionCard } from './selection-card.js';
 
-/** Where the scene is autosaved (its link). */
-export const SCENE_AUTOSAVE_KEY = 'hedgehog.scene.v1';
 /** A committed change re-simulates after this pause (a burst of changes runs once). */
 const RESIMULATE_MS = 250;
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
-
-/** Design files larger than this are refused before they are read (as the editor's own). */
-const MAX_DESIGN_FILE_BYTES = 50 * 1024 * 1024;
-
-/** A dropped or picked file is a scene file: a .json whose first 4 KB name the format. */
-async function isSceneFile(file: File): Promise<boolean> {
-  if (!/\.json$/i.test(file.name)) return false;
-  const head = await file.slice(0, 4096).text();
-  return /"format"\s*:\s*"hedgehog-scene"/.test(head);
-}
-
-/** A design file's text (a file too large refused). */
-async function readDesignFile(file: File): Promise<string> {
-  if (file.size > MAX_DESIGN_FILE_BYTES) throw new Error('larger than 50 MB');
-  return file.text();
-}
-
-/** The editable scene file of a checked scene (its named designs read from `designs`). */
-function fileOfParsed(input: unknown, files?: DesignFiles): SceneFile {
-  const { scene } = parseScene(input, files);
-  const { designs, ...rest } = scene;
-  return {
-    ...rest,
-    designs: designs.map((d) => ({
-      design: d.input as Design,
-      weight: d.weight,
-      ...(d.material ? { material: d.material } : {}),
-    })),
-  };
-}
-
-/** A design as the scene keeps it: at its cursor (undone entries dropped). */
-function atCursor(design: Design, cursor: number): Design {
-  return cursor >= design.history.length
-    ? design
-    : { ...design, history: design.history.slice(0, cursor) };
-}
-
-/** What identifies a design's edits (not its coefficients, which a replay may round). */
-function editsKey(design: Design): string {
-  return JSON.stringify({ ...design, force: null, torque: null, origin: null });
-}
 
 export class SceneMode {
   readonly doc = new SceneDocument();
@@ -101,10 +48,11 @@ export class SceneMode {
   /** Runs finished so far. */
   runs = 0;
   selected: number | null = null;
+  /** Files, exports, links and the autosave of the scene. */
+  readonly sharing: SceneSharing;
   /** The scene design the hedgehogs edit (its edits come back to the scene), if any. */
-  private linked: { index: number; origin: string } | null = null;
+  private readonly linked: LinkedDesign;
   private resimTimer: ReturnType<typeof setTimeout> | undefined;
-  private autosaveTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly toggle: HTMLButtonElement;
   private readonly transport: HTMLElement;
   private lastTick = 0;
@@ -129,7 +77,7 @@ export class SceneMode {
             ...f,
             designs: f.designs.filter((_, i) => i !== j),
           })),
-        editDesign: (j) => void this.editDesign(j),
+        editDesign: (j) => void this.linked.edit(j),
         simulate: () => void this.simulate(),
         cancel: () => this.cancel(),
         undo: () => this.doc.undo(),
@@ -152,12 +100,13 @@ export class SceneMode {
     this.view.onPick = (object) => this.select(object);
     this.doc.onChange((file, committed) => this.changed(file, committed));
     this.playback.onChange(() => this.view.showTime(this.playback.time));
-    this.addMenuItems();
+    this.sharing = new SceneSharing(host, this);
+    this.sharing.addMenuItems();
     this.installKeys();
     // A scene file dropped or opened (with the design files it names) opens as the scene;
     // other files go on to the editor as before.
-    this.host.drops.addFilesHandler((files) => this.openFiles(files));
-    this.followSaved();
+    this.host.drops.addFilesHandler((files) => this.sharing.openFiles(files));
+    this.linked = new LinkedDesign(host, this.doc, (label, next) => this.tryChange(label, next));
     this.changed(this.doc.file, false);
     requestAnimationFrame((t) => this.tick(t));
   }
@@ -166,18 +115,11 @@ export class SceneMode {
   async start(): Promise<void> {
     const link = sceneLinkFromFragment(location.hash);
     if (link !== null) {
-      if (await this.openLink(link)) this.setActive(true);
+      if (await this.sharing.openLink(link)) this.setActive(true);
       return;
     }
-    let saved: string | null;
-    try {
-      saved = localStorage.getItem(SCENE_AUTOSAVE_KEY);
-    } catch {
-      saved = null;
-    }
-    if (saved && !(await this.openLink(saved, true))) {
-      localStorage.removeItem(SCENE_AUTOSAVE_KEY);
-    }
+    const saved = this.sharing.autosaved();
+    if (saved && !(await this.sharing.openLink(saved, true))) this.sharing.forgetAutosave();
   }
 
   setActive(on: boolean): void {
@@ -233,8 +175,7 @@ export class SceneMode {
     this.view.setEmitter(file.emitter, file.air.wind);
     this.view.setAir(file);
     if (!committed) return;
-    clearTimeout(this.autosaveTimer);
-    this.autosaveTimer = setTimeout(() => void this.autosave(), 400);
+    this.sharing.scheduleAutosave();
     if (this.active && file.designs.length > 0) {
       clearTimeout(this.resimTimer);
       this.resimTimer = setTimeout(() => void this.simulate(), RESIMULATE_MS);
@@ -248,7 +189,7 @@ export class SceneMode {
     try {
       const { design } = await this.host.client.getDesign();
       this.addDesign(design, `added ${design.name}`);
-      this.link(this.doc.committed.designs.length - 1, design);
+      this.linked.link(this.doc.committed.designs.length - 1, design);
     } catch (error) {
       this.host.messages.error(`The design could not be added: ${describeError(error)}`);
     }
@@ -276,47 +217,6 @@ export class SceneMode {
     this.tryChange(label, (f) => ({
       ...f,
       designs: [...f.designs, { design, weight: 1 } satisfies SceneFileDesign],
-    }));
-  }
-
-  /** Opens scene design j in the hedgehogs; its edits come back to the scene. */
-  private async editDesign(j: number): Promise<void> {
-    const entry = this.doc.committed.designs[j];
-    if (!entry) return;
-    try {
-      const loaded = await this.host.client.openDesign(entry.design);
-      this.host.open(loaded);
-      this.host.showPresetOf(entry.design);
-      this.link(j, entry.design);
-      this.host.messages.info(
-        `Editing design ${j + 1} (${entry.design.name}) of the scene: each finished edit re-simulates the scene.`,
-      );
-    } catch (error) {
-      this.host.messages.error(`The design could not be opened: ${describeError(error)}`);
-    }
-  }
-
-  private link(index: number, design: Design): void {
-    this.linked = { index, origin: originFingerprint(design.origin) };
-  }
-
-  /** Every finished edit of the hedgehogs: the linked scene design follows it. */
-  private followSaved(): void {
-    this.host.onSaved((design, cursor) => this.designSaved(atCursor(design, cursor)));
-  }
-
-  private designSaved(design: Design): void {
-    const linked = this.linked;
-    if (!linked) return;
-    const entry = this.doc.committed.designs[linked.index];
-    if (!entry || originFingerprint(design.origin) !== linked.origin) {
-      this.linked = null; // another design was opened in the editor
-      return;
-    }
-    if (editsKey(entry.design) === editsKey(design)) return;
-    this.tryChange(`edited design ${linked.index + 1}`, (f) => ({
-      ...f,
-      designs: f.designs.map((d, i) => (i === linked.index ? { ...d, design } : d)),
     }));
   }
 
@@ -385,272 +285,28 @@ export class SceneMode {
   /** A clicked body: its design and its motion statistics in the card. */
   select(object: number | null): void {
     this.selected = object;
-    const box = this.panel.selection;
-    const o = object === null ? undefined : this.run?.objects[object];
-    if (!o || !this.run) {
-      box.replaceChildren(this.run ? 'Click a body to see its design and how it falls.' : '');
-      return;
-    }
-    const design = this.run.prepared.scene.designs[o.draw.design].design;
-    const stats = motionStats(o.trajectory, { initial: o.keys.initial });
-    const rows: [string, string][] = [
-      ['design', `${o.draw.design + 1} · ${design.name}`],
-      ['size', `×${o.draw.size.toFixed(3)}`],
-      ['released', `${o.draw.release.toFixed(2)} s`],
-      ['descent', `${stats.descent_speed.toFixed(2)} m/s`],
-      ['sideways', `${stats.lateral_max.toFixed(2)} m`],
-      ['swings', String(stats.swings)],
-      ['tilt max', `${stats.tilt_max.toFixed(0)}°`],
-      ['spin', `${stats.spin_rate.toFixed(2)} rev/s`],
-      ['regime', stats.regime],
-      [
-        'landed',
-        stats.landing ? `(${stats.landing.x.toFixed(2)}, ${stats.landing.z.toFixed(2)}) m` : 'no',
-      ],
-    ];
-    const dl = document.createElement('dl');
-    for (const [k, v] of rows) {
-      const dt = document.createElement('dt');
-      dt.textContent = k;
-      const dd = document.createElement('dd');
-      dd.textContent = v;
-      dl.append(dt, dd);
-    }
-    const edit = document.createElement('button');
-    edit.id = 'scene-edit-selected';
-    edit.textContent = 'Edit this design';
-    edit.addEventListener('click', () => void this.editDesign(o.draw.design));
-    const title = document.createElement('strong');
-    title.textContent = `Object #${o.draw.index}`;
-    box.replaceChildren(title, dl, edit);
+    this.panel.selection.replaceChildren(
+      ...selectionCard(this.run, object, (design) => void this.linked.edit(design)),
+    );
   }
 
-  // --- files, exports, links -------------------------------------------------------------
-
   /** The run of the committed scene (simulated first where it is not current). */
-  private async currentRun(): Promise<SceneRun | null> {
+  async currentRun(): Promise<SceneRun | null> {
     if (this.run && this.runFile === this.doc.committed) return this.run;
     return (await this.simulate()) ? this.run : null;
   }
 
-  async exportScene(kind: 'glb' | 'json' | 'csv'): Promise<void> {
-    const run = await this.currentRun();
-    if (!run) return;
-    const stem = fileStem(this.doc.committed.name, 'scene');
-    try {
-      if (kind === 'glb') download(`${stem}.glb`, sceneResultGlb(run), 'model/gltf-binary');
-      else if (kind === 'json')
-        download(`${stem}.scene-result.json`, sceneResultJson(run), 'application/json');
-      else download(`${stem}.csv`, sceneResultCsv(run), 'text/csv');
-    } catch (error) {
-      this.host.messages.error(`The scene export failed: ${describeError(error)}`);
-    }
-  }
-
-  saveScene(): void {
-    download(
-      `${fileStem(this.doc.committed.name, 'scene')}.scene.json`,
-      sceneFileJson(this.doc.committed),
-      'application/json',
-    );
-  }
-
-  /**
-   * Files dropped or picked together: where one is a scene file, it opens with the others as
-   * the design files it names by path (design-files.ts, docs/scenes.md). False where none is
-   * a scene (they go on to the editor); true where one was, opened or refused with a message.
-   */
-  async openFiles(files: File[]): Promise<boolean> {
-    const scenes: File[] = [];
-    for (const file of files) if (await isSceneFile(file)) scenes.push(file);
-    if (scenes.length === 0) return false;
-    if (scenes.length > 1) {
-      this.host.messages.error(
-        `${scenes.map((f) => f.name).join(', ')} are all scene files: open one scene at a ` +
-          `time, with the design files it names. The scene is unchanged.`,
-      );
-      return true;
-    }
-    const [scene] = scenes;
-    const others = files.filter((f) => f !== scene);
-    try {
-      const input = parseJsonText(await scene.text(), 'scene');
-      const designs = await openedDesignFiles(input, scene, others, readDesignFile, PRESET_NAMES);
-      const opened = designs.used.length
-        ? ` with ${designs.used.map((f) => f.name).join(', ')}`
-        : '';
-      this.openSceneValue(input, scene.name, designs, opened);
-    } catch (error) {
-      this.refusedScene(scene.name, error);
-    }
-    return true;
-  }
-
-  /** Opens a scene file's text (designs inline); a bad file leaves the scene as it was. */
-  openSceneText(text: string, fileName: string): boolean {
-    try {
-      return this.openSceneValue(parseJsonText(text, 'scene'), fileName);
-    } catch (error) {
-      this.refusedScene(fileName, error);
-      return false;
-    }
-  }
-
-  private refusedScene(fileName: string, error: unknown): void {
-    const reason = error instanceof InputError ? error.message : describeError(error);
-    this.host.messages.error(
-      `${fileName} is not a scene this editor can open: ${reason}. The scene is unchanged.`,
-    );
-  }
-
-  /** A parsed scene file opened as one step (its named designs read from `designs`). */
-  private openSceneValue(
-    input: unknown,
-    fileName: string,
-    designs?: DesignFiles,
-    opened = '',
-  ): boolean {
-    const file = fileOfParsed(input, designs);
-    if (!this.tryChange(`opened ${fileName}`, () => file)) return false;
-    this.linked = null;
+  /** Opens `file` as the scene (one step, the mode on; no design linked to the editor). */
+  openScene(label: string, file: SceneFile): boolean {
+    if (!this.tryChange(label, () => file)) return false;
+    this.linked.unlink();
     this.setActive(true);
-    this.host.messages.info(`Opened the scene ${fileName}${opened}.`);
     return true;
   }
 
   /** The scene's link text. */
-  async linkText(file = this.doc.committed): Promise<string> {
-    const origins = file.designs.length
-      ? await this.pool.call('presetOrigins', { designs: file.designs.map((d) => d.design) })
-      : [];
-    return encodeSceneLink(file, origins);
-  }
-
-  async copyLink(): Promise<void> {
-    if (this.doc.committed.designs.length === 0) {
-      this.host.messages.error('The scene has no design yet: there is nothing to link.');
-      return;
-    }
-    let url: string;
-    try {
-      url = sceneLinkUrl(location.href, await this.linkText());
-    } catch (error) {
-      this.host.messages.error(`No scene link could be made: ${describeError(error)}`);
-      return;
-    }
-    const { kb, copied } = await this.host.putLink(url);
-    this.host.messages.info(
-      copied
-        ? `Scene link copied (${kb} KB): the settings and every design with its history.`
-        : `The scene link (${kb} KB) is in the address bar.`,
-    );
-  }
-
-  /** Opens a scene link; false (a message, the scene unchanged) for a bad one. */
-  async openLink(text: string, autosaved = false): Promise<boolean> {
-    const decoded = decodeSceneLink(text);
-    if (!decoded.ok) {
-      if (!autosaved) this.host.messages.error(`${decoded.message} The scene is unchanged.`);
-      return false;
-    }
-    const { settings, designs } = decoded.content;
-    try {
-      const opened = await this.pool.call('openLinks', { links: designs.map((d) => d.link) });
-      const file: SceneFile = {
-        ...settings,
-        designs: opened.map((design, j) => ({
-          design,
-          weight: designs[j].weight,
-          ...(designs[j].material ? { material: designs[j].material } : {}),
-        })),
-      };
-      this.doc.replace(autosaved ? 'autosaved scene' : 'opened link', file);
-      return true;
-    } catch (error) {
-      if (!autosaved) {
-        this.host.messages.error(
-          `This scene link cannot be opened: ${describeError(error)}. The scene is unchanged.`,
-        );
-      }
-      return false;
-    }
-  }
-
-  private async autosave(): Promise<void> {
-    const file = this.doc.committed;
-    try {
-      if (file.designs.length === 0) {
-        localStorage.removeItem(SCENE_AUTOSAVE_KEY);
-        return;
-      }
-      const link = await this.linkText(file);
-      localStorage.setItem(SCENE_AUTOSAVE_KEY, link);
-      if (sceneLinkFromFragment(location.hash) !== null) {
-        history.replaceState(null, '', sceneLinkUrl(location.href, link));
-      }
-    } catch {
-      // Storage full or disabled, or a design a link cannot hold: the scene stays in the page.
-    }
-  }
-
-  private addMenuItems(): void {
-    const input = fileInput(
-      'scene-file-input',
-      '.json,application/json',
-      (files) => {
-        void this.openFiles(files).then((taken) => {
-          if (!taken) {
-            const names = files.map((f) => f.name).join(', ');
-            this.host.messages.error(
-              `${names}: no scene file (a scene file names "format": "hedgehog-scene"). The scene is unchanged.`,
-            );
-          }
-        });
-      },
-      true,
-    );
-    const item = (id: string, label: string, title: string, run: () => void) =>
-      this.host.fileMenu.menuItem(id, label, title, run);
-    this.host.fileMenu.addMenuItems(
-      document.createElement('hr'),
-      input,
-      item(
-        'scene-open',
-        'Open scene…',
-        'Open a scene file, with the design files it names (pick them together), or drop them on the page',
-        () => input.click(),
-      ),
-      item(
-        'scene-save',
-        'Save scene',
-        'The scene file: settings and designs with their histories',
-        () => this.saveScene(),
-      ),
-      item(
-        'scene-export-glb',
-        'Export scene (.glb)',
-        'Every body animated, one node per object',
-        () => void this.exportScene('glb'),
-      ),
-      item(
-        'scene-export-json',
-        'Export scene (JSON)',
-        'Every object’s keys and frames',
-        () => void this.exportScene('json'),
-      ),
-      item(
-        'scene-export-csv',
-        'Export scene (CSV)',
-        'Every object’s frames',
-        () => void this.exportScene('csv'),
-      ),
-      item(
-        'scene-copy-link',
-        'Copy scene link',
-        'A link holding the scene and its designs’ histories',
-        () => void this.copyLink(),
-      ),
-    );
+  linkText(): Promise<string> {
+    return this.sharing.linkText();
   }
 
   private installKeys(): void {
