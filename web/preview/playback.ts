@@ -1,13 +1,24 @@
 // The playhead of the preview: time within the fall, play/pause, speed and loop, advanced by
-// the animation loop; a new trajectory keeps the playhead where it was (clamped).
+// the animation loop; a new trajectory keeps the playhead where it was (clamped). Every change
+// of the time or of playing is heard by the listeners (the stage's loop wakes on them).
 export class Playback {
   time = 0;
-  playing = true;
   speed = 1;
   loop = true;
   private duration = 0;
   private fps = 60;
   private listeners: (() => void)[] = [];
+  private isPlaying = true;
+
+  get playing(): boolean {
+    return this.isPlaying;
+  }
+
+  set playing(on: boolean) {
+    if (on === this.isPlaying) return;
+    this.isPlaying = on;
+    this.emit();
+  }
 
   /** A new fall of `frameCount` frames at `fps`. */
   setTrajectory(frameCount: number, fps: number): void {
@@ -28,13 +39,13 @@ export class Playback {
 
   /** Advances by `seconds` of wall time; true when the playhead moved. */
   advance(seconds: number): boolean {
-    if (!this.playing || this.duration <= 0) return false;
+    if (!this.isPlaying || this.duration <= 0) return false;
     let t = this.time + seconds * this.speed;
     if (t > this.duration) {
       if (this.loop) t = t % (this.duration + 0.5 / this.fps);
       else {
         t = this.duration;
-        this.playing = false;
+        this.isPlaying = false;
       }
     }
     this.time = Math.min(t, this.duration);
@@ -48,8 +59,8 @@ export class Playback {
   }
 
   toggle(): void {
-    if (!this.playing && this.time >= this.duration) this.time = 0;
-    this.playing = !this.playing;
+    if (!this.isPlaying && this.time >= this.duration) this.time = 0;
+    this.isPlaying = !this.isPlaying;
     this.emit();
   }
 

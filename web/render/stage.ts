@@ -1,7 +1,10 @@
 // The editor's one WebGL renderer: a canvas over the whole window, behind the panels, in
 // which each view is drawn into its element's rectangle with a scissored viewport (three.js's
 // "multiple elements" pattern). One context: the views share its shader programs, and the
-// buffers of any geometry they have in common.
+// buffers of any geometry they have in common. One animation loop: each frame advances what
+// moves (the playbacks: `animate`) and draws the views that changed; it sleeps when nothing
+// moves and no view waits for a draw, and wakes on a view's markDirty, a resize of the window
+// or of a view's element, or `wake()`.
 import * as THREE from 'three';
 import type { ViewOptions, ViewRect } from './view.js';
 import { View } from './view.js';
@@ -29,10 +32,24 @@ export class Stage {
   /** The canvas's size or the views' places changed: clear it all and draw every view. */
   private layoutChanged = true;
   private readonly scratch = new THREE.Color();
+  private readonly pixel = new Uint8Array(4);
   /** The canvas's size in CSS pixels (the window's). */
   private readonly size = new THREE.Vector2();
   /** The shader compilation under way (compile()), if any. */
   private compiling: Promise<void> | null = null;
+  /** Called each frame with the seconds since the last (at most 0.1); true: still moving. */
+  private readonly tickers: ((seconds: number) => boolean)[] = [];
+  /** Called after each frame's draws with the views drawn. */
+  private readonly drawnListeners: ((drawn: Set<View>) => void)[] = [];
+  /** Views are drawn once the page has something to show (startDrawing). */
+  private drawing = false;
+  /** A frame is requested; the time of the last frame of this waking (0: none yet). */
+  private scheduled = false;
+  private lastFrame = 0;
+  private readonly resized = new ResizeObserver(() => {
+    this.layoutChanged = true;
+    this.wake();
+  });
 
   constructor() {
     this.canvas = document.createElement('canvas');
@@ -52,15 +69,62 @@ export class Stage {
     this.renderer.shadowMap.enabled = true;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.renderer.setScissorTest(true);
-    window.addEventListener('resize', () => (this.layoutChanged = true));
+    window.addEventListener('resize', () => {
+      this.layoutChanged = true;
+      this.wake();
+    });
     this.fitCanvas();
   }
 
   /** A new view drawn in `container`'s rectangle. */
   createView(container: HTMLElement, options: ViewOptions): View {
-    const view = new View(container, options);
+    const view = new View(container, options, () => this.wake());
     this.views.push(view);
+    this.resized.observe(container);
     return view;
+  }
+
+  /** `tick` runs every frame with the seconds since the last; it returns whether it moves. */
+  animate(tick: (seconds: number) => boolean): void {
+    this.tickers.push(tick);
+    this.wake();
+  }
+
+  /** `listener` hears the views drawn by each frame. */
+  onDrawn(listener: (drawn: Set<View>) => void): void {
+    this.drawnListeners.push(listener);
+  }
+
+  /** The views are drawn from now on (the editor: once its first design is there). */
+  startDrawing(): void {
+    this.drawing = true;
+    this.wake();
+  }
+
+  /** Asks for a frame (the loop runs until nothing moves and no view waits). */
+  wake(): void {
+    if (this.scheduled) return;
+    this.scheduled = true;
+    requestAnimationFrame((time) => this.frame(time));
+  }
+
+  private frame(time: number): void {
+    this.scheduled = false;
+    const seconds = this.lastFrame ? Math.min(0.1, (time - this.lastFrame) / 1000) : 0;
+    this.lastFrame = time;
+    let moving = false;
+    for (const tick of this.tickers) moving = tick(seconds) || moving;
+    if (this.drawing) {
+      const drawn = this.render();
+      for (const listener of this.drawnListeners) listener(drawn);
+    }
+    const waiting =
+      this.drawing &&
+      (this.compiling !== null ||
+        this.layoutChanged ||
+        this.views.some((v) => v.needsRender && v.rect.width > 0 && v.rect.height > 0));
+    if (moving || waiting) this.wake();
+    else if (!this.scheduled) this.lastFrame = 0; // asleep: the next waking starts afresh
   }
 
   /**
@@ -110,6 +174,13 @@ export class Stage {
       }
     }
     return drawn;
+  }
+
+  /** Draws `view` now and waits for the GPU to finish it (one pixel read back): a bench's frame. */
+  drawFinished(view: View): void {
+    this.draw(view);
+    const gl = this.renderer.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.pixel);
   }
 
   /** Draws `view` now and counts the pixels of its rectangle that differ from its background. */

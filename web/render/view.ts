@@ -1,6 +1,6 @@
 // One view of the editor: a DOM element, the scene and camera drawn in its rectangle of the
 // stage's canvas, and an empty surface over that rectangle that takes the pointer (orbit
-// controls) as the view's own canvas did. Drawn on demand (markDirty) by the stage.
+// controls) as the view's own canvas did. Drawn on demand (markDirty wakes the stage's loop).
 import * as THREE from 'three';
 
 export interface ViewOptions {
@@ -30,6 +30,8 @@ export class View {
   constructor(
     readonly container: HTMLElement,
     options: ViewOptions,
+    /** Called when the view needs a draw (the stage's loop wakes). */
+    private readonly wake: () => void = () => undefined,
   ) {
     this.scene.background = new THREE.Color(options.background);
     this.camera = new THREE.PerspectiveCamera(options.fov ?? 35, 1, 0.01, 200);
@@ -40,6 +42,7 @@ export class View {
 
   markDirty(): void {
     this.dirty = true;
+    this.wake();
   }
 
   get needsRender(): boolean {

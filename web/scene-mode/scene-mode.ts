@@ -55,7 +55,6 @@ export class SceneMode {
   private resimTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly toggle: HTMLButtonElement;
   private readonly transport: HTMLElement;
-  private lastTick = 0;
 
   constructor(private readonly host: EditorHost) {
     const previewSection = byId('preview-view').parentElement!;
@@ -108,7 +107,8 @@ export class SceneMode {
     this.host.drops.addFilesHandler((files) => this.sharing.openFiles(files));
     this.linked = new LinkedDesign(host, this.doc, (label, next) => this.tryChange(label, next));
     this.changed(this.doc.file, false);
-    requestAnimationFrame((t) => this.tick(t));
+    // The scene's playhead moves in the stage's frames while the mode is on.
+    host.stage.animate((seconds) => this.active && this.playback.advance(seconds));
   }
 
   /** Opens a #s= link, or else the autosaved scene (quietly). */
@@ -352,35 +352,18 @@ export class SceneMode {
     return bar;
   }
 
-  private tick(now: number): void {
-    const seconds = this.lastTick ? Math.min(0.1, (now - this.lastTick) / 1000) : 0;
-    this.lastTick = now;
-    if (this.active) this.playback.advance(seconds);
-    requestAnimationFrame((t) => this.tick(t));
-  }
-
   /**
    * Frames per second the scene's playback can draw: `frames` frames, each its bodies posed
    * (every instance matrix written) and the view drawn and read back (so the GPU's work is
    * counted), one after the other.
    */
   measurePlayFps(frames: number): number {
-    const renderer = this.host.stage.renderer;
-    const view = this.view.view;
-    const gl = renderer.getContext();
-    const pixel = new Uint8Array(4);
-    const r = view.rect;
-    // The stage's canvas covers the window: its height in CSS pixels is the window's.
-    const bottom = window.innerHeight - (r.top + r.height);
     const step = 1 / this.doc.committed.fps;
     const start = performance.now();
     for (let i = 0; i < frames; i++) {
       this.playback.seek((this.playback.time + step) % Math.max(step, this.playback.length));
       this.view.showTime(this.playback.time);
-      renderer.setViewport(r.left, bottom, r.width, r.height);
-      renderer.setScissor(r.left, bottom, r.width, r.height);
-      renderer.render(view.scene, view.camera);
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      this.host.stage.drawFinished(this.view.view);
     }
     return frames / ((performance.now() - start) / 1000);
   }

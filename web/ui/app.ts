@@ -54,7 +54,6 @@ export class App implements EditorHost {
   private readonly params: ParametersPanel;
   private readonly toolButtons = new Map<ToolName, HTMLButtonElement>();
   private presetTitle = '';
-  private lastFrameTime = 0;
   client: CoreClient;
   /** The last design with all its entries, kept to restore a restarted worker. */
   private backup: { design: Design; cursor: number } | null = null;
@@ -147,7 +146,7 @@ export class App implements EditorHost {
       help: () => (byId('help').hidden = !byId('help').hidden),
     });
     this.share = new ShareActions(this);
-    requestAnimationFrame((t) => this.animate(t));
+    this.installFrames();
   }
 
   get fileMenu(): ShareActions {
@@ -393,6 +392,9 @@ export class App implements EditorHost {
       panel.setWindPath(trajectory.frames, trajectory.frameCount);
     }
     this.showPlayhead();
+    // Nothing is drawn before the first design (the loading message covers the views): the
+    // first draw waits for it rather than drawing empty views on the startup's critical path.
+    this.stage.startDrawing();
     for (const listener of this.snapshotListeners) listener(snapshot);
     if (!snapshot.preview) {
       this.scheduleBackup();
@@ -480,21 +482,21 @@ export class App implements EditorHost {
     });
   }
 
-  private animate(time: number): void {
-    const seconds = this.lastFrameTime ? Math.min(0.1, (time - this.lastFrameTime) / 1000) : 0;
-    this.lastFrameTime = time;
-    this.playback.advance(seconds);
-    // Nothing to show before the first design (the loading message covers the views): the
-    // first draw waits for it rather than drawing empty views on the startup's critical path.
-    const drawn = this.snapshot ? this.stage.render() : new Set<View>();
-    if (this.startupMs === null && this.snapshot) {
+  /** The stage's frames: the playhead advances; the first frame with all three views is marked. */
+  private installFrames(): void {
+    this.stage.animate((seconds) => {
+      this.playback.advance(seconds);
+      return this.playback.playing;
+    });
+    this.playback.onChange(() => this.stage.wake());
+    this.stage.onDrawn((drawn) => {
+      if (this.startupMs !== null) return;
       for (const view of drawn) this.startupDrawn.add(view);
       if (this.startupDrawn.size === 3) {
         this.startupMs = performance.now();
         performance.mark('hedgehog:first-frame');
       }
-    }
-    requestAnimationFrame((t) => this.animate(t));
+    });
   }
 }
 
