@@ -4,7 +4,7 @@
 // buffers of any geometry they have in common. One animation loop: each frame advances what
 // moves (the playbacks: `animate`) and draws the views that changed; it sleeps when nothing
 // moves and no view waits for a draw, and wakes on a view's markDirty, a resize of the window
-// or of a view's element, or `wake()`.
+// or of a view's element, a scroll, or `wake()`.
 import * as THREE from 'three';
 import type { ViewOptions, ViewRect } from './view.js';
 import { View } from './view.js';
@@ -69,10 +69,13 @@ export class Stage {
     this.renderer.shadowMap.enabled = true;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.renderer.setScissorTest(true);
-    window.addEventListener('resize', () => {
+    // A view moves with the window's size, and with any scrolling of the page or a panel.
+    const moved = () => {
       this.layoutChanged = true;
       this.wake();
-    });
+    };
+    window.addEventListener('resize', moved);
+    window.addEventListener('scroll', moved, { capture: true, passive: true });
     this.fitCanvas();
   }
 
