@@ -104,6 +104,11 @@ export class Stage {
     this.wake();
   }
 
+  /** Whether the loop sleeps (no frame asked for). */
+  get asleep(): boolean {
+    return !this.scheduled;
+  }
+
   /** Asks for a frame (the loop runs until nothing moves and no view waits). */
   wake(): void {
     if (this.scheduled) return;

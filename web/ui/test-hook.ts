@@ -24,6 +24,12 @@ export interface TestHook {
   message(): string;
   playing(): boolean;
   pause(): void;
+  /** Plays the fall from `time` (s). */
+  playFrom(time: number): void;
+  /** The playhead, s. */
+  playhead(): number;
+  /** Whether the stage's animation loop sleeps (nothing moves, no view waits for a draw). */
+  loopAsleep(): boolean;
   /** Stops the worker as a crash would; the app restarts it. */
   killWorker(): void;
   restarts(): number;
@@ -76,6 +82,12 @@ export function installTestHook(app: App): TestHook {
     pause: () => {
       app.playback.playing = false;
     },
+    playFrom: (time) => {
+      app.playback.seek(time);
+      app.playback.playing = true;
+    },
+    playhead: () => app.playback.time,
+    loopAsleep: () => app.stage.asleep,
     commit: (entry) => app.commitEdit(entry as HistoryEntry),
     killWorker: () => app.client.kill('killed by a test'),
     restarts: () => app.restarts,
