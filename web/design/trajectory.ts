@@ -77,11 +77,12 @@ export function renderFrameHeader(): string {
     '',
     'enum hh_frame_value {',
   ];
-  for (const f of FRAME_FIELDS) {
-    lines.push(
-      `  HH_FRAME_${cName(f.key)} = ${FRAME_OFFSETS[f.key]},  // ${f.columns.join(' ')}: ${f.what}`,
-    );
-  }
+  // Trailing comments aligned in one column, as clang-format (Google style) leaves them.
+  const entries = FRAME_FIELDS.map((f) => `  HH_FRAME_${cName(f.key)} = ${FRAME_OFFSETS[f.key]},`);
+  const width = Math.max(...entries.map((e) => e.length));
+  FRAME_FIELDS.forEach((f, i) =>
+    lines.push(`${entries[i].padEnd(width)}  // ${f.columns.join(' ')}: ${f.what}`),
+  );
   lines.push(`  HH_FRAME_VALUES = ${FRAME_STRIDE}`, '};', '');
   return lines.join('\n');
 }

@@ -4,13 +4,13 @@
 #pragma once
 
 enum hh_frame_value {
-  HH_FRAME_T = 0,  // t: s
-  HH_FRAME_POSITION = 1,  // px py pz: world frame, m
-  HH_FRAME_ORIENTATION = 4,  // qx qy qz qw: body -> world, [x, y, z, w]
-  HH_FRAME_VELOCITY = 8,  // vx vy vz: world frame, m/s
+  HH_FRAME_T = 0,                  // t: s
+  HH_FRAME_POSITION = 1,           // px py pz: world frame, m
+  HH_FRAME_ORIENTATION = 4,        // qx qy qz qw: body -> world, [x, y, z, w]
+  HH_FRAME_VELOCITY = 8,           // vx vy vz: world frame, m/s
   HH_FRAME_ANGULAR_VELOCITY = 11,  // wx wy wz: body frame, rad/s
-  HH_FRAME_WIND_DIRECTION = 14,  // dx dy dz: d, body frame
-  HH_FRAME_FORCE = 17,  // fx fy fz: aerodynamic force, world frame, N
-  HH_FRAME_TORQUE = 20,  // tx ty tz: aerodynamic torque, body frame, N m
+  HH_FRAME_WIND_DIRECTION = 14,    // dx dy dz: d, body frame
+  HH_FRAME_FORCE = 17,             // fx fy fz: aerodynamic force, world frame, N
+  HH_FRAME_TORQUE = 20,            // tx ty tz: aerodynamic torque, body frame, N m
   HH_FRAME_VALUES = 23
 };
