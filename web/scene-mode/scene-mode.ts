@@ -55,6 +55,8 @@ export class SceneMode {
   private resimTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly toggle: HTMLButtonElement;
   private readonly transport: HTMLElement;
+  /** Whether the first use's design is on its way (so that a second toggle adds none). */
+  private startingWithCurrent = false;
 
   constructor(private readonly host: EditorHost) {
     const previewSection = byId('preview-view').parentElement!;
@@ -138,8 +140,10 @@ export class SceneMode {
     if (on) {
       this.host.playback.playing = false;
       this.view.view.markDirty();
-      if (this.doc.file.designs.length > 0 && this.runFile !== this.doc.committed)
-        void this.simulate();
+      // First use: a scene without designs starts with the design open in the editor (the
+      // default settings: 40 bodies from a box over the ground), simulated and played.
+      if (this.doc.file.designs.length === 0) void this.startWithCurrent();
+      else if (this.runFile !== this.doc.committed) void this.simulate();
     } else {
       this.playback.playing = false;
       this.host.preview.view.markDirty();
@@ -182,6 +186,16 @@ export class SceneMode {
     } else if (file.designs.length === 0) {
       this.pool.cancel();
       this.showRun(null, file);
+    }
+  }
+
+  private async startWithCurrent(): Promise<void> {
+    if (this.startingWithCurrent) return;
+    this.startingWithCurrent = true;
+    try {
+      if (this.doc.file.designs.length === 0) await this.addCurrent();
+    } finally {
+      this.startingWithCurrent = false;
     }
   }
 

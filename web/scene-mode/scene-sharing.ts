@@ -1,7 +1,7 @@
 // A scene leaving and entering the page: scene files (open with the design files they name,
-// save, drop), the run's exports (the CLI's writers: .glb, JSON, CSV), scene links (#s=…) and
-// the autosave, and their items in the File menu. The scene itself is the mode's
-// (scene-mode.ts): this module reads its committed file and asks it to open another.
+// save, drop), the run's exports (the CLI's writers: .glb, .usdz, .usda, JSON, CSV), scene
+// links (#s=…) and the autosave, and their items in the File menu. The scene itself is the
+// mode's (scene-mode.ts): this module reads its committed file and asks it to open another.
 import { describeError, InputError } from '../design/errors.js';
 import { parseJsonText } from '../design/json-text.js';
 import { PRESET_NAMES } from '../design/presets.js';
@@ -18,7 +18,13 @@ import {
   sceneLinkFromFragment,
   sceneLinkUrl,
 } from '../share/scene-link.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../share/scene-outputs.js';
+import {
+  sceneResultCsv,
+  sceneResultGlb,
+  sceneResultJson,
+  sceneResultUsdaChunks,
+} from '../share/scene-outputs.js';
+import { usdzEntryName, usdzPackage } from '../share/usdz.js';
 import { fileOfParsed, isSceneFile, readDesignFile } from './scene-files.js';
 import type { ScenePool } from './scene-pool.js';
 
@@ -43,13 +49,21 @@ export class SceneSharing {
     private readonly scene: SceneOwner,
   ) {}
 
-  async exportScene(kind: 'glb' | 'json' | 'csv'): Promise<void> {
+  async exportScene(kind: 'glb' | 'json' | 'csv' | 'usda' | 'usdz'): Promise<void> {
     const run = await this.scene.currentRun();
     if (!run) return;
     const stem = fileStem(this.scene.doc.committed.name, 'scene');
     try {
       if (kind === 'glb') download(`${stem}.glb`, sceneResultGlb(run), 'model/gltf-binary');
-      else if (kind === 'json')
+      else if (kind === 'usda')
+        download(
+          `${stem}.usda`,
+          new Blob([...sceneResultUsdaChunks(run)], { type: 'model/vnd.usda' }),
+        );
+      else if (kind === 'usdz') {
+        const layer = new TextEncoder().encode([...sceneResultUsdaChunks(run)].join(''));
+        download(`${stem}.usdz`, usdzPackage(usdzEntryName(stem), layer), 'model/vnd.usdz+zip');
+      } else if (kind === 'json')
         download(`${stem}.scene-result.json`, sceneResultJson(run), 'application/json');
       else download(`${stem}.csv`, sceneResultCsv(run), 'text/csv');
     } catch (error) {
@@ -221,7 +235,7 @@ export class SceneSharing {
     }
   }
 
-  /** The scene's items in the File menu: open, save, the three exports, the link. */
+  /** The scene's items in the File menu: open, save, the five exports, the link. */
   addMenuItems(): void {
     const input = fileInput(
       'scene-file-input',
@@ -260,6 +274,18 @@ export class SceneSharing {
         'Export scene (.glb)',
         'Every body animated, one node per object',
         () => void this.exportScene('glb'),
+      ),
+      item(
+        'scene-export-usdz',
+        'Export scene (.usdz)',
+        'Every body animated as USD (Houdini, Maya, Omniverse, Unreal): an Xform per object, a prototype per design',
+        () => void this.exportScene('usdz'),
+      ),
+      item(
+        'scene-export-usda',
+        'Export scene (.usda)',
+        'The same USD stage as text',
+        () => void this.exportScene('usda'),
       ),
       item(
         'scene-export-json',

@@ -258,6 +258,8 @@ const NEW_KEYS: readonly string[] = [
   'body.meshScale',
   'air.rotationalLift',
   'air.gust',
+  'air.rotationalLiftArm',
+  'air.surface',
   'sim.start',
   'fit',
 ];
