@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import { promisify } from 'node:util';
 import type { Browser, Page } from 'playwright-core';
 import { buildAndServe, CHROMIUM_FLAGS, launchChromium, ROOT } from '../tests/browser/harness.js';
+import { pointerBurst, sampleNear } from '../tests/browser/helpers.js';
 
 const STARTUP_LOADS = 9;
 const EDIT_WARMUP = 5;
@@ -121,6 +122,92 @@ async function editRoundtripMs(page: Page, playing: boolean): Promise<number[]> 
   );
 }
 
+/** Bursts of pointer moves measured (each about one second). */
+const BURSTS = 5;
+
+/**
+ * targets.md, Reliability: 1000 pointer moves within about a second of dragging (17 a frame)
+ * keep the page responsive, no long task over 50 ms. For each burst (the fall paused, as the
+ * test drags): the longest task while the moves are dispatched, and the longest from the
+ * release until the worker has answered and two frames have drawn (the commit shown). The
+ * baseline: the longest task of the same number of frames with no move and the fall playing
+ * (the page drawing every frame: what drawing alone costs on this machine), started once the
+ * page is settled. tests/browser/editor.test.ts checks the burst's result.
+ */
+async function burstLongTasks(
+  page: Page,
+): Promise<{ moves: number[]; release: number[]; playing: number[] }> {
+  const out = { moves: [] as number[], release: [] as number[], playing: [] as number[] };
+  await page.evaluate(() => {
+    const long: number[] = [];
+    new PerformanceObserver((list) =>
+      list.getEntries().forEach((e) => long.push(e.duration)),
+    ).observe({ type: 'longtask' });
+    Object.assign(window, { __benchLongTasks: long });
+  });
+  /** The longest task since the last call (0: none); with `settled`, once the page is. */
+  const longest = (settled: boolean) =>
+    page.evaluate(async (settled) => {
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      if (settled) {
+        while (window.__hedgehog!.busy() > 0) await frame();
+        await frame();
+        await frame();
+      }
+      const long = (window as unknown as { __benchLongTasks: number[] }).__benchLongTasks;
+      return Math.max(0, ...long.splice(0));
+    }, settled);
+  await page.evaluate(() => window.__hedgehog!.pause());
+  const start = await sampleNear(page, 'force', 0.5, 0.4);
+  for (let k = 0; k < BURSTS; k++) {
+    await longest(true);
+    await pointerBurst(page, start, -90, 1000);
+    out.moves.push(await longest(false));
+    out.release.push(await longest(true));
+    await page.keyboard.press('Control+z');
+    await longest(true);
+    await page.evaluate(async () => {
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      document.getElementById('play')!.click();
+      for (let i = 0; i < Math.ceil(1000 / 17); i++) await frame();
+    });
+    out.playing.push(await longest(false));
+    await page.evaluate(() => window.__hedgehog!.pause());
+  }
+  return out;
+}
+
+/** Drops of the 1 M-triangle binary STL measured. */
+const MESH_DROPS = 9;
+
+/**
+ * A 1 M-triangle binary STL (50 MB) dropped on the editor: ms from the drop to its refusal's
+ * message shown (read in the page, sent to the core worker, refused from its header).
+ * tests/browser/mesh-import.test.ts checks the message and that nothing changes.
+ */
+async function meshDropRefusedMs(page: Page): Promise<number[]> {
+  const runs: number[] = [];
+  for (let k = 0; k <= MESH_DROPS; k++) {
+    const ms = await page.evaluate(async () => {
+      document.getElementById('message-close')?.click();
+      const data = new Uint8Array(84 + 50 * 1_000_000);
+      new DataView(data.buffer).setUint32(80, 1_000_000, true);
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([data], 'huge.stl'));
+      const start = performance.now();
+      document.body.dispatchEvent(
+        new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }),
+      );
+      while (!/1,000,000 triangles/.test(window.__hedgehog!.message())) {
+        await new Promise((resolve) => requestAnimationFrame(resolve));
+      }
+      return performance.now() - start;
+    });
+    if (k > 0) runs.push(ms); // the first drop warms the path
+  }
+  return runs;
+}
+
 /** Types `value` into the parameters panel's input `#id` and commits it (Enter), as a user. */
 async function typeParameter(page: Page, id: string, value: string): Promise<void> {
   const input = page.locator(`#${id}`);
@@ -195,6 +282,8 @@ async function browserFigures(): Promise<Record<string, unknown>> {
     const playing = await editRoundtripMs(page, true);
     await page.keyboard.press('Control+z');
     await page.waitForFunction(() => window.__hedgehog!.busy() === 0);
+    const bursts = await burstLongTasks(page);
+    const drops = await meshDropRefusedMs(page);
     await everyTermOn(page);
     const full = await editRoundtripMs(page, false);
     const scene = await scenePlayFps(browser, url);
@@ -213,6 +302,11 @@ async function browserFigures(): Promise<Record<string, unknown>> {
         [...full].sort((a, b) => a - b)[Math.floor(0.9 * full.length)],
       ),
       startup_ms: round(startup.median),
+      burst_long_task_max_ms: round(Math.max(...bursts.moves)),
+      burst_long_task_median_ms: round(median(bursts.moves)),
+      burst_release_long_task_max_ms: round(Math.max(...bursts.release)),
+      playing_long_task_max_ms: round(Math.max(...bursts.playing)),
+      mesh_drop_refused_ms: round(median(drops)),
       scene_play_fps: round(scene.fps),
       scene_play: {
         bodies: SCENE_BODIES,
@@ -224,6 +318,8 @@ async function browserFigures(): Promise<Record<string, unknown>> {
       // Medians of when each phase ended, ms after navigation (web/ui/main.ts marks them).
       startup_phases_ms: startup.phases,
       browser: {
+        bursts: `burst_long_task_*: the longest long task (0: none over 50 ms) while the moves of each of ${BURSTS} bursts of 1000 pointer moves at 17 a frame are dispatched (fall paused), max and median; burst_release_: from each release to its commit answered and drawn; playing_long_task_max_ms: the same frames with no move, the fall playing`,
+        mesh_drops: `mesh_drop_refused_ms: median of ${drops.length} drops of a 1 M-triangle binary STL (50 MB) after 1 warm-up, drop to message`,
         runs: `edit: median of ${paused.length} pointer moves after ${EDIT_WARMUP} warm-up (playback paused; _playing: while the fall plays; _full: wind (1.5, 0, 0.5) m/s and gusts σ (0.8, 0.3) m/s typed in the panel on top of the leaf's added mass and rotational lift), startup: median of ${startup.runs.length} fresh page loads after 1 warm-up`,
         chromium: await browser.version(),
         flags: CHROMIUM_FLAGS.join(' '),

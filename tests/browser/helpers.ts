@@ -1,7 +1,9 @@
 // What the editor tests do as an animator would: pick arrows on a hedgehog by their place on
 // screen, drag with the mouse in small steps, and compare arrows before and after.
+import { isDeepStrictEqual } from 'node:util';
 import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, inject } from 'vitest';
+import { afterAll, beforeAll, expect, inject } from 'vitest';
+import { decodeLink } from '../../web/share/link.js';
 import { launchChromium, settle } from './harness.js';
 
 /**
@@ -63,6 +65,43 @@ export async function drag(
   await settle(page);
 }
 
+/**
+ * A burst faster than any mouse: a press on the force hedgehog at `from`, `moves` pointer
+ * moves by `dy` px in all, dispatched 17 a frame (1000 in about a second), and a release.
+ */
+export async function pointerBurst(
+  page: Page,
+  from: { x: number; y: number },
+  dy: number,
+  moves: number,
+): Promise<void> {
+  await page.evaluate(
+    async ([x, y, dy, moves]) => {
+      const target = document.getElementById('force-view')!;
+      const event = (type: string, py: number, buttons: number) =>
+        new PointerEvent(type, {
+          bubbles: true,
+          cancelable: true,
+          pointerId: 1,
+          pointerType: 'mouse',
+          isPrimary: true,
+          button: 0,
+          buttons,
+          clientX: x,
+          clientY: py,
+        });
+      target.dispatchEvent(event('pointerdown', y, 1));
+      const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+      for (let i = 1; i <= moves; i++) {
+        target.dispatchEvent(event('pointermove', y + (dy * i) / moves, 1));
+        if (i % 17 === 0) await frame();
+      }
+      target.dispatchEvent(event('pointerup', y + dy, 0));
+    },
+    [from.x, from.y, dy, moves] as const,
+  );
+}
+
 export interface Observed {
   force: number[];
   torque: number[];
@@ -117,4 +156,28 @@ export function lengths(a: number[]): number[] {
 
 export async function selectTool(page: Page, tool: string): Promise<void> {
   await page.click(`#tools button[data-tool="${tool}"]`);
+}
+
+/** The editor's autosave (web/ui/share-actions.ts AUTOSAVE_KEY). */
+const AUTOSAVE_KEY = 'hedgehog.autosave.v1';
+
+/**
+ * Waits until the autosave holds the page's current history and cursor: the app has taken
+ * its copy of the design (the one a restarted worker gets back), which it does shortly after
+ * each change and saves at once.
+ */
+export async function waitForAutosave(page: Page): Promise<void> {
+  const current = async () => {
+    const { raw, history } = await page.evaluate((key) => {
+      return { raw: localStorage.getItem(key), history: window.__hedgehog!.history() };
+    }, AUTOSAVE_KEY);
+    if (raw === null) return false;
+    const saved = decodeLink((JSON.parse(raw) as { link: string }).link);
+    return (
+      saved.ok &&
+      saved.content.cursor === history.cursor &&
+      isDeepStrictEqual(saved.content.design.history, history.entries)
+    );
+  };
+  await expect.poll(current, { timeout: 30_000, interval: 50 }).toBe(true);
 }
