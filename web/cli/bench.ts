@@ -20,7 +20,7 @@ import { median, round, time } from './bench-timing.js';
 import { linkBenchFigures } from './link-bench.js';
 import { meshBenchFigures } from './mesh-bench.js';
 import { sceneBenchFigures } from './scene-bench.js';
-import { steerBenchFigures } from '../steer/steer-bench.js';
+import { steerBenchFigures } from './steer-bench.js';
 
 /** Like time(), with fresh input made (untimed) before every run. */
 function timeEach<T>(make: () => T, work: (input: T) => void, runs = 20, warmup = 2): number {

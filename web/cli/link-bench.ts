@@ -5,9 +5,10 @@
 // design or a message; the times are here.
 import { deflateSync, inflateSync } from 'fflate';
 
+import { originFingerprint } from '../design/presets.js';
 import type { Design, HistoryEntry } from '../design/types.js';
 import { toBase64Url } from '../share/base64url.js';
-import { decodeLink, encodeLink, originFingerprint } from '../share/link.js';
+import { decodeLink, encodeLink } from '../share/link.js';
 import { median, round, samples } from './bench-timing.js';
 
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_=+/.%#<"\u00e9';

@@ -12,7 +12,7 @@ import { readFileSync, realpathSync } from 'node:fs';
 import { dirname, relative, resolve, sep } from 'node:path';
 
 import type { HedgehogCore } from '../core/core.js';
-import type { ShardRecord } from '../scene/outputs.js';
+import type { ShardRecord } from '../share/scene-outputs.js';
 import { mergeSceneGlbs, readGlb } from '../share/scene-gltf-merge.js';
 import type { GlbFile } from '../share/scene-gltf-merge.js';
 import { parseLayerHeader, rootLayer } from '../share/scene-usd.js';
@@ -132,7 +132,7 @@ function mergeJson(paths: readonly string[], out: string): Promise<void> {
 
 // --- USD --------------------------------------------------------------------------------------
 
-/** A shard's record from its layer's customLayerData (shardLayerData in scene/outputs.ts). */
+/** A shard's record from its layer's customLayerData (share/scene-outputs.ts shardLayerData). */
 function usdRecord(data: Record<string, string | number>): ShardRecord | null {
   const record = {
     index: data.hedgehogShard,

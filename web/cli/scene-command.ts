@@ -11,13 +11,13 @@ import { availableParallelism } from 'node:os';
 import { basename, dirname, resolve } from 'node:path';
 
 import type { HedgehogCore } from '../core/core.js';
-import type { ShardRecord } from '../scene/outputs.js';
+import type { ShardRecord } from '../share/scene-outputs.js';
 import {
   sceneResultCsvChunks,
   sceneResultGlb,
   sceneResultJsonChunks,
   sceneResultUsdaChunks,
-} from '../scene/outputs.js';
+} from '../share/scene-outputs.js';
 import type { SceneRun } from '../scene/run.js';
 import { inThreadRunner, prepareScene, runScene } from '../scene/run.js';
 import { parseSceneText } from '../scene/validate.js';

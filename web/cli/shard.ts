@@ -4,7 +4,7 @@
 // scene and seed only, each shard once, none missing.
 import { createHash } from 'node:crypto';
 
-import type { ShardRecord } from '../scene/outputs.js';
+import type { ShardRecord } from '../share/scene-outputs.js';
 import type { PreparedScene } from '../scene/run.js';
 import { UsageError } from './args.js';
 

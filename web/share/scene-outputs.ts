@@ -6,11 +6,11 @@
 // its record (`shard`: which shard of which scene, for `hedgehog merge`).
 import { jsonNumber, writeJson } from '../design/json-writer.js';
 import { trajectoryToCsv, TRAJECTORY_CSV_HEADER } from '../design/trajectory.js';
-import { sceneToGlb } from '../share/scene-gltf.js';
-import type { ExportMesh } from '../share/gltf-binary.js';
-import type { LayerData } from '../share/scene-usd.js';
-import { sceneUsdaChunks } from '../share/scene-usd.js';
-import type { SceneObject, SceneRun } from './run.js';
+import { sceneToGlb } from './scene-gltf.js';
+import type { ExportMesh } from './gltf-binary.js';
+import type { LayerData } from './scene-usd.js';
+import { sceneUsdaChunks } from './scene-usd.js';
+import type { SceneObject, SceneRun } from '../scene/run.js';
 
 /** One object's entry of the result JSON. */
 function objectEntry({ draw, keys, trajectory }: SceneObject) {
