@@ -19,6 +19,7 @@ export type DesignDefaults = Pick<
 
 /** A simulation field's default in the design's shape (a number, a vector, 3 rows of 3). */
 export function layoutDefault(f: LayoutField): LayoutValue {
+  if (f.choices) return f.choices[f.defaults[0]];
   if (isTensor(f)) return [0, 1, 2].map((r) => f.defaults.slice(3 * r, 3 * r + 3));
   return f.length === 1 ? f.defaults[0] : [...f.defaults];
 }
@@ -79,6 +80,9 @@ function buildDefaults(): DesignDefaults {
     fps: sim.fps,
     ground: sim.ground,
     start: sim.start,
+    contact: sim.contact,
+    friction: sim.friction,
+    restitution: sim.restitution,
   };
   const { name, degree, samples, lambda, gravity, initial, fit } = defaults;
   return {

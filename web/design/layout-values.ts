@@ -10,8 +10,9 @@ import { numberText, rangeText, SIM_FIELDS, SIM_OFFSETS, SIM_PARAM_COUNT } from 
 import type { Design } from './types.js';
 import { normalisedOrNull } from './unit-vectors.js';
 
-/** A field's value in a design: a number, a vector, or a 3×3 tensor as rows. */
-export type LayoutValue = number | number[] | number[][];
+/** A field's value in a design: a number, a vector, a 3×3 tensor as rows, or a word of a
+ *  field with choices (sim.contact). */
+export type LayoutValue = number | number[] | number[][] | string;
 
 /** Whether a field is a 3×3 tensor (held as 3 rows of 3). */
 export function isTensor(f: LayoutField): boolean {
@@ -56,6 +57,7 @@ function shownVector(v: readonly number[]): string {
  * component of it) and the allowed range.
  */
 export function readLayoutValue(f: LayoutField, value: unknown, path: string): LayoutValue {
+  if (f.choices) return readChoice(f.choices, value, path);
   if (isTensor(f)) return readTensor(f, value, path);
   if (f.length === 1) {
     const x = fieldNumber(f, value, path);
@@ -92,6 +94,15 @@ export function readLayoutValue(f: LayoutField, value: unknown, path: string): L
     default:
       fail(path, `field check ${f.check} of length ${f.length} is not readable`);
   }
+}
+
+/** One of a field's words ("stop" or "settle"). */
+function readChoice(choices: readonly string[], value: unknown, path: string): string {
+  if (typeof value !== 'string' || !choices.includes(value)) {
+    const words = choices.map((c) => `"${c}"`).join(' or ');
+    fail(path, `expected ${words}, got ${JSON.stringify(value) ?? String(value)}`);
+  }
+  return value;
 }
 
 /** A symmetric 3×3 tensor whose principal values the table bounds. */
@@ -140,6 +151,11 @@ export function putValueAt(design: object, key: string, value: unknown): void {
 
 /** A field's numbers in the block's order (tensors row by row). */
 export function flatValue(f: LayoutField, value: LayoutValue): number[] {
+  if (typeof value === 'string') {
+    const index = f.choices?.indexOf(value) ?? -1;
+    if (index < 0) throw new Error(`${f.key}: "${value}" is not one of its words`);
+    return [index];
+  }
   if (typeof value === 'number') return [value];
   return isTensor(f) ? (value as number[][]).flat() : [...(value as number[])];
 }

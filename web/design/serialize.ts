@@ -27,7 +27,7 @@ const SECTION_KEYS: Readonly<Record<string, Order>> = {
   body: ['mass', 'inertia', 'mesh', 'meshScale', 'addedMass'],
   air: ['density', 'wind', 'rotationalDrag', 'rotationalLift', 'gust'],
   initial: ['position', 'orientation', 'velocity', 'angularVelocity'],
-  sim: ['duration', 'dt', 'fps', 'ground', 'start'],
+  sim: ['duration', 'dt', 'fps', 'ground', 'start', 'contact', 'friction', 'restitution'],
   fit: ['prior'],
   force: ['coefficients'],
   torque: ['coefficients'],

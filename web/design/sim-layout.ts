@@ -40,6 +40,11 @@ export interface LayoutField {
   unit: string;
   /** The default of model.md / formats.md, one value per component. */
   defaults: readonly number[];
+  /**
+   * A key whose design value is one of these words (check 'integer', range [0, n − 1]): the
+   * block holds the word's index, the design file the word (layout-values.ts).
+   */
+  choices?: readonly string[];
 }
 
 function field(
@@ -54,6 +59,10 @@ function field(
 ): LayoutField {
   return { key, name, length, check, min, max, minInclusive, unit, defaults };
 }
+
+/** sim.contact: "stop" (the first contact ends the fall; the default) or "settle". */
+export const CONTACT_MODES = Object.freeze(['stop', 'settle'] as const);
+export type ContactMode = (typeof CONTACT_MODES)[number];
 
 const zeros = (n: number) => new Array<number>(n).fill(0);
 const eye = (scale: number) => [scale, 0, 0, 0, scale * 2, 0, 0, 0, scale];
@@ -81,6 +90,10 @@ export const SIM_FIELDS: readonly LayoutField[] = Object.freeze([
   field('air.gust.intensity', 'GUST_INTENSITY', 2, 'vector', [0, 50], 'm/s', zeros(2)),
   field('air.gust.band', 'GUST_BAND', 2, 'band', [0, 50], 'Hz', [0.05, 2]),
   field('sim.start', 'START', 1, 'scalar', [0, 1e6], 's', [0]),
+  // Contact and settling (formats.md "Contact, sets …"; docs/physics.md "Contact and settling").
+  { ...field('sim.contact', 'CONTACT', 1, 'integer', [0, 1], '', [0]), choices: CONTACT_MODES },
+  field('sim.friction', 'FRICTION', 1, 'scalar', [0, 10], '', [0.5]),
+  field('sim.restitution', 'RESTITUTION', 1, 'scalar', [0, 1], '', [0]),
 ]);
 
 /** Offset of each field in the block, by key path. */
@@ -191,6 +204,12 @@ export function renderCHeader(): string {
   ];
   for (const f of SIM_FIELDS) lines.push(`  HH_P_${f.name} = ${SIM_OFFSETS[f.key]},`);
   lines.push(`  HH_SIM_PARAMS = ${SIM_PARAM_COUNT}`, '};', '');
+  for (const f of SIM_FIELDS.filter((g) => g.choices)) {
+    const stem = `HH_${f.name}`;
+    const words = (f.choices ?? []).map((c, i) => `${stem}_${c.toUpperCase()} = ${i}`);
+    lines.push(`// ${f.key}: the index of its word in the block.`);
+    lines.push(`enum hh_${f.name.toLowerCase()} { ${words.join(', ')} };`, '');
+  }
   lines.push('enum hh_param_check {');
   const checks: FieldCheck[] = [
     'scalar',

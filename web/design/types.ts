@@ -131,6 +131,13 @@ export interface SimSettings extends UnknownKeys {
   ground: number;
   /** Scene time of the first frame, s, ≥ 0 (the gusts' clock). */
   start: number;
+  /** "stop": the first contact ends the fall (the default); "settle": the body's contact hull
+   *  lands, slides, tips over and comes to rest (docs/physics.md "Contact and settling"). */
+  contact: 'stop' | 'settle';
+  /** Coulomb friction μ of the contacts, in [0, 10] (default 0.5). */
+  friction: number;
+  /** Restitution e of the contacts' normal approach, in [0, 1] (default 0). */
+  restitution: number;
 }
 
 /** The fit's prior (model.md "A smoother fit"): the paper's (default) or the degree-weighted. */

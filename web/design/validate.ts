@@ -254,7 +254,16 @@ function readInitial(value: unknown): InitialState {
 }
 
 function readSim(value: unknown): SimSettings {
-  return readLayoutSection<SimSettings>(value, 'sim', ['duration', 'dt', 'fps', 'ground', 'start']);
+  return readLayoutSection<SimSettings>(value, 'sim', [
+    'duration',
+    'dt',
+    'fps',
+    'ground',
+    'start',
+    'contact',
+    'friction',
+    'restitution',
+  ]);
 }
 
 function readFit(value: unknown): FitSettings {

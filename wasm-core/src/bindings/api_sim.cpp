@@ -1,4 +1,5 @@
-// C API over the simulation: hh_sim_max_frames, hh_simulate and hh_last_run_note (layout in
+// C API over the simulation: hh_sim_max_frames, hh_simulate (and hh_simulate_on_set) and
+// hh_last_run_note (layout in
 // sim_layout.h). Everything is validated (param_checks.h) before anything is written. HH_SIM_FAST evaluates the fields from
 // a lazily filled direction table (sim/field_table.h) that is kept between calls while the
 // fields stay the same, so that an ensemble of falls or a replay reuses its nodes.
@@ -9,13 +10,14 @@
 
 #include "bindings/api_errors.h"
 #include "bindings/param_checks.h"
+#include "bindings/contact_sets.h"
 #include "sim/field_table.h"
 #include "sim/simulation.h"
 
 using namespace hedgehog;
 
 static_assert(int(RunEnd::kDuration) == HH_END_DURATION && int(RunEnd::kGround) == HH_END_GROUND &&
-                  int(RunEnd::kDiverged) == HH_END_DIVERGED,
+                  int(RunEnd::kDiverged) == HH_END_DIVERGED && int(RunEnd::kRest) == HH_END_REST,
               "run ends match the API");
 static_assert(kFrameValues == HH_FRAME_VALUES, "frame layout matches the API");
 
@@ -79,6 +81,9 @@ int read_params(const double* p, BodyParams& body, State& y, RunSettings& run) {
   run.dt = p[HH_P_DT];
   run.fps = p[HH_P_FPS];
   run.ground = p[HH_P_GROUND];
+  run.settle = p[HH_P_CONTACT] == HH_CONTACT_SETTLE;
+  run.material.friction = p[HH_P_FRICTION];
+  run.material.restitution = p[HH_P_RESTITUTION];
   return HH_OK;
 }
 
@@ -104,6 +109,14 @@ int hh_sim_max_frames(double duration, double fps) {
 int hh_simulate(const double* params, int degree, const double* force_coeffs,
                 const double* torque_coeffs, const double* vertices, int n_vertices, int mode,
                 double* frames, int max_frames, int* frame_count, int* end) {
+  return hh_simulate_on_set(params, degree, force_coeffs, torque_coeffs, vertices, n_vertices,
+                            mode, 0, frames, max_frames, frame_count, end);
+}
+
+int hh_simulate_on_set(const double* params, int degree, const double* force_coeffs,
+                       const double* torque_coeffs, const double* vertices, int n_vertices,
+                       int mode, int set, double* frames, int max_frames, int* frame_count,
+                       int* end) {
   if (!params) return fail(HH_BAD_ARGUMENT, "params: missing");
   BodyParams body;
   State initial;
@@ -129,6 +142,10 @@ int hh_simulate(const double* params, int degree, const double* force_coeffs,
     return fail(HH_BAD_ARGUMENT, "frames: buffer smaller than hh_sim_max_frames");
   run.vertices = vertices;
   run.vertex_count = n_vertices;
+  if (set != 0) {
+    run.set = contact_set(set);
+    if (!run.set) return fail(HH_BAD_ARGUMENT, "set: no set with handle " + std::to_string(set));
+  }
 
   RunResult result;
   if (mode == HH_SIM_FAST && degree > kExactUpToDegree) {

@@ -82,7 +82,8 @@ int hh_arrows(int fitter, const double* A, double* C_out);
 enum { HH_FRAME_VALUES = 23 };
 // One frame is HH_FRAME_VALUES doubles, in the CSV order of formats.md:
 //   t, px py pz, qx qy qz qw, vx vy vz, wx wy wz, dx dy dz, fx fy fz (world), tx ty tz (body).
-enum hh_sim_end { HH_END_DURATION = 0, HH_END_GROUND = 1, HH_END_DIVERGED = 2 };
+// HH_END_REST: a settling run (sim.contact "settle") came to rest (docs/physics.md).
+enum hh_sim_end { HH_END_DURATION = 0, HH_END_GROUND = 1, HH_END_DIVERGED = 2, HH_END_REST = 3 };
 enum hh_sim_mode { HH_SIM_FAST = 0, HH_SIM_EXACT = 1 };
 // Frames a run of this duration and fps can produce (the buffer size for hh_simulate).
 int hh_sim_max_frames(double duration, double fps);
@@ -91,9 +92,26 @@ int hh_sim_max_frames(double duration, double fps);
 int hh_simulate(const double* params, int degree, const double* force_coeffs,
                 const double* torque_coeffs, const double* vertices, int n_vertices, int mode,
                 double* frames, int max_frames, int* frame_count, int* end);
+// hh_simulate whose settling run (sim.contact "settle") also lands on the set `set` (a handle
+// of hh_set_create; 0: none, exactly hh_simulate). A "stop" run ignores the set.
+int hh_simulate_on_set(const double* params, int degree, const double* force_coeffs,
+                       const double* torque_coeffs, const double* vertices, int n_vertices,
+                       int mode, int set, double* frames, int max_frames, int* frame_count,
+                       int* end);
 // After hh_simulate: "" when the run ended at its duration or the ground, else why it
 // diverged, e.g. "diverged at t = 1.25 s: speed 1.002e+03 m/s above 1e3 m/s".
 const char* hh_last_run_note(void);
+
+// --- contact and settling (sim/contact.h; docs/physics.md "Contact and settling") ---------
+// The set: a static triangle mesh in world coordinates (n_tris x 3 vertex indices), copied and
+// given its bounding-volume hierarchy. Returns a handle > 0, or 0 with hh_last_error (no
+// triangles, a bad index, a non-finite coordinate, more than 2e6 triangles).
+int hh_set_create(const double* vertices, int n_vertices, const int* triangles, int n_tris);
+void hh_set_destroy(int set);
+// The contact hull of body-frame vertices (sim/contact_hull.h): at most max_points (1..48)
+// points, 3 doubles each, written to out; returns their count (0 on bad input; NULL/0
+// vertices: the centre of mass, one point).
+int hh_contact_hull(const double* vertices, int n_vertices, int max_points, double* out);
 
 // --- presets from geometry -------------------------------------------------------------------
 // Mass properties of a triangle mesh (n_tris x 3 vertex indices). thin != 0: a shell of

@@ -25,8 +25,14 @@ enum hh_sim_param {
   HH_P_GUST_INTENSITY = 59,
   HH_P_GUST_BAND = 61,
   HH_P_START = 63,
-  HH_SIM_PARAMS = 64
+  HH_P_CONTACT = 64,
+  HH_P_FRICTION = 65,
+  HH_P_RESTITUTION = 66,
+  HH_SIM_PARAMS = 67
 };
+
+// sim.contact: the index of its word in the block.
+enum hh_contact { HH_CONTACT_STOP = 0, HH_CONTACT_SETTLE = 1 };
 
 enum hh_param_check {
   HH_CHECK_SCALAR = 0,
@@ -51,7 +57,7 @@ struct hh_param_field {
   const char* unit;
 };
 
-constexpr int HH_SIM_FIELD_COUNT = 21;
+constexpr int HH_SIM_FIELD_COUNT = 24;
 constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"body.mass", HH_P_MASS, 1, HH_CHECK_SCALAR, 1e-7, 1000.0, 1, "kg"},
     {"body.inertia", HH_P_INERTIA, 9, HH_CHECK_SPD, 1e-18, 1000.0, 1, "kg m^2"},
@@ -74,6 +80,9 @@ constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"air.gust.intensity", HH_P_GUST_INTENSITY, 2, HH_CHECK_VECTOR, 0.0, 50.0, 1, "m/s"},
     {"air.gust.band", HH_P_GUST_BAND, 2, HH_CHECK_BAND, 0.0, 50.0, 1, "Hz"},
     {"sim.start", HH_P_START, 1, HH_CHECK_SCALAR, 0.0, 1000000.0, 1, "s"},
+    {"sim.contact", HH_P_CONTACT, 1, HH_CHECK_INTEGER, 0.0, 1.0, 1, ""},
+    {"sim.friction", HH_P_FRICTION, 1, HH_CHECK_SCALAR, 0.0, 10.0, 1, ""},
+    {"sim.restitution", HH_P_RESTITUTION, 1, HH_CHECK_SCALAR, 0.0, 1.0, 1, ""},
 };
 
 constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
@@ -98,5 +107,8 @@ constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
     0.0, 0.0,  // air.gust.intensity
     0.05, 2.0,  // air.gust.band
     0.0,  // sim.start
+    0.0,  // sim.contact
+    0.5,  // sim.friction
+    0.0,  // sim.restitution
 };
 #endif

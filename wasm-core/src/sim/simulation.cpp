@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/contact.h"
 #include "sim/ground_contact.h"
 
 namespace hedgehog {
@@ -48,10 +49,74 @@ void write_frame(double t, const State& y, const Loads& l, double* out) {
   put(20, l.torque);
 }
 
+// The frames of a run and how it ended (the settling loop's bookkeeping).
+struct FrameSink {
+  double* frames;
+  RunResult result;
+  bool emit(double t, const State& y, const Loads& l) {
+    const Divergence why = frame_check(y, l);
+    if (why != Divergence::kNone) return diverged(why, t, y);
+    write_frame(t, y, l, frames + std::size_t(result.frames) * kFrameValues);
+    ++result.frames;
+    return true;
+  }
+  bool diverged(Divergence why, double t, const State& y) {
+    result.why = why;
+    result.diverged_at = t;
+    result.speed = y.v.norm();
+    return false;
+  }
+  RunResult finish(RunEnd end) {
+    result.end = end;
+    return result;
+  }
+};
+
+// sim.contact "settle": RK4 steps, each followed by the contact solve (see the header).
+RunResult simulate_settling(const BodyParams& body, const State& initial, const RunSettings& run,
+                            CoefficientFields& fields, double* frames) {
+  const long last = frame_intervals(run.duration, run.fps);
+  const long n = steps_per_frame(run.fps, run.dt);
+  const double h = (1.0 / run.fps) / double(n);
+  ContactSolver contact(build_contact_hull(run.vertices, run.vertex_count),
+                        ContactSurfaces{run.ground, run.set}, run.material);
+  const double radius = contact.hull().radius;
+  RestClock rest;
+  FrameSink sink{frames, {}};
+
+  State y = initial;
+  contact.project_out(body, y);
+  Loads loads;
+  State k1 = state_rate(body, 0, y, fields, &loads);
+  for (long k = 0;; ++k) {
+    const double tk = double(k) / run.fps;
+    if (!sink.emit(tk, y, loads)) return sink.finish(RunEnd::kDiverged);
+    if (k > 0 && rest.resting()) return sink.finish(RunEnd::kRest);
+    if (k == last) return sink.finish(RunEnd::kDuration);
+    for (long s = 0; s < n; ++s) {
+      const double t = tk + double(s) * h;
+      if (s > 0) k1 = state_rate(body, t, y, fields);
+      State next = rk4_step(body, t, y, k1, h, fields);
+      Divergence why = state_check(next);
+      if (why == Divergence::kNone) {
+        rest.step(contact.resolve(body, y, next, h), next, radius, h);
+        why = state_check(next);
+      }
+      if (why != Divergence::kNone) {
+        sink.diverged(why, t + h, next);
+        return sink.finish(RunEnd::kDiverged);
+      }
+      y = next;
+    }
+    k1 = state_rate(body, double(k + 1) / run.fps, y, fields, &loads);
+  }
+}
+
 }  // namespace
 
 RunResult simulate(const BodyParams& body, const State& initial, const RunSettings& run,
                    CoefficientFields& fields, double* frames) {
+  if (run.settle) return simulate_settling(body, initial, run, fields, frames);
   const long last = frame_intervals(run.duration, run.fps);
   const long n = steps_per_frame(run.fps, run.dt);
   const double h = (1.0 / run.fps) / double(n);

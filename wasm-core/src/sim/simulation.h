@@ -17,15 +17,21 @@
 //   A body whose lowest point starts at or below the ground gives one frame, `ground`.
 //   A contact that begins and ends within one step (a vertex dipping below and back) is
 //   not seen.
+//   Settling (run.settle): each RK4 step is followed by ContactSolver::resolve (contact.h):
+//   impulses and a projection out of the ground and the set; a start below a surface is
+//   projected out first. Frames hold the state after the contact solve. Ends: `rest` at the
+//   first frame time at which the RestClock has been still for kRestTime, else `duration`
+//   (or `diverged`); never `ground`.
 #pragma once
 
 #include <string>
 
+#include "sim/contact.h"
 #include "sim/dynamics.h"
 
 namespace hedgehog {
 
-enum class RunEnd { kDuration = 0, kGround = 1, kDiverged = 2 };
+enum class RunEnd { kDuration = 0, kGround = 1, kDiverged = 2, kRest = 3 };
 
 constexpr int kFrameValues = 23;
 constexpr double kMaxSpeed = 1e3;      // m/s: faster is `diverged`
@@ -38,6 +44,12 @@ struct RunSettings {
   double ground = 0;                // height of the ground plane y = ground
   const double* vertices = nullptr;  // body-frame points for ground contact, n x 3
   int vertex_count = 0;
+  // sim.contact "settle" (contact.h): the vertices' contact hull meets the ground and `set`
+  // (not owned, may be null) with `material`, and the run ends kRest once at rest (RestClock)
+  // or at its duration; false: "stop", the first contact ends the run (kGround, above).
+  bool settle = false;
+  ContactMaterial material;
+  const StaticMesh* set = nullptr;
 };
 
 // Why a run ended `diverged`.
