@@ -81,7 +81,8 @@ describe('designToJson', () => {
     const text = designToJson(sampleDesign(30));
     const rowLines = text.split('\n').filter((line) => /^\s+\[[^[\]]+\],?$/.test(line));
     expect(rowLines.length).toBeGreaterThanOrEqual(4 * 961);
-    expect(text.split('\n').length).toBeLessThan(4 * 961 + 80);
+    // The rest: some 90 lines (the sim section, with the contact keys, no longer fits on one).
+    expect(text.split('\n').length).toBeLessThan(4 * 961 + 90);
     expect(text).toContain(
       `\n      [${String(1e-3 * Math.sin(1))}, -0.001, 0.3333333333333333],\n`,
     );

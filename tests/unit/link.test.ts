@@ -47,6 +47,21 @@ const GOLDEN =
   'vsHB0bJSyjJiYkfD_sdL3YC44wBJJ5oyY4EF-8b7dbPAJdS_tMYZBw73RFcCDBiyAcQCU43-0dxaoqf4iINqgqoInk' +
   '5z47RqK_uvIDiZzyvFkTroLGCks1sL9bd7Oai3jY64AULQQBvm8d_';
 
+/**
+ * The same design as encoded since the contact keys (sim.contact, sim.friction,
+ * sim.restitution: every design carries them): GOLDEN, the first pinned text, must still open
+ * to it (below); this is what encode gives now.
+ */
+const GOLDEN_CONTACT =
+  'h1.dVPbbqMwEP2VyM9OxKW5LM_7DfuCeHDBECvGZm2TbBXl3_eMMU1btSCBPTOeM3PO-M466dVgWHVnvXWjCKxiZ9k' +
+  'N8myHbfJxdpXOK4uonDMjRomgwepOmo2WokdAJwcnYYbfi3HS0mNdcKbF-NoJVmW7PWevtnsjoFF4uLNdlpWcKSNdU' +
+  'Aipa7LgKXjGs4bX-C6Gct2uhqJpOBulP7PKzFo_OBPKUWZU5FUASL4D-E2ZDnkJO2ZkzgYR0IfQv50Y4Mrl9sgL-tC' +
+  'qQaLBiWvMALztr90pjweVUahRE8RkgRC5QESsjFmnpFkyRyu9OexXqW27JlsqEGaYtXB_vnqA7NUYW5hdygTGOshBP' +
+  'YPWfgJnh4wqtDP1hWVrAduSZD7YCTL0TrXL4Ui4kz6oMCcLMCBxC5XuWAbr_s5pjQYGtc4ABSxaoPeF8WJP_GNV8G1' +
+  'yfDKXixnCfTK_LGaQlMwgYIVNar9DPE-tICvKB08Z1X8-CXcF_hCZoL858R5JnLd2HCEddX6RE_41mA43y5oHvGcFW' +
+  'h2JVIMZJTVYTwyBs4lob4WmTQ8VLCYw3x0eHDlKXqKSnJD46XjY82KfQf5ogOOZLdGR0sX5pN16bTDE4p-C8HFMaKY' +
+  'wQECEvEcAZZxuwo_FyRCv7lIaqipQFZWX8-0pEvWVnRdA_JwP0xQzGosaK1Symc3F2JvZXOTbRnn8QCEAwG3z-A8';
+
 const withoutCoefficients = (d: Design) => ({
   ...d,
   force: { ...d.force, coefficients: null },
@@ -55,7 +70,13 @@ const withoutCoefficients = (d: Design) => ({
 
 describe('a version-1 link', () => {
   it('is the pinned text for the small design', () => {
-    expect(encodeLink(goldenDesign())).toBe(GOLDEN);
+    expect(encodeLink(goldenDesign())).toBe(GOLDEN_CONTACT);
+  });
+
+  it('the text pinned with the contact keys opens to the same design', () => {
+    const result = decodeLink(GOLDEN_CONTACT);
+    if (!result.ok) throw new Error(result.message);
+    expect(withoutCoefficients(result.content.design)).toEqual(withoutCoefficients(goldenDesign()));
   });
 
   it('the pinned text opens to the small design and its whole history', () => {
@@ -141,9 +162,22 @@ const GOLDEN_PARAMS =
   'vXjRg9YFywMnoGX7sKtxb2n0QDHkojuJ97xOJ28SNWbLcKhqF5OQBieNXEt3gZCgpfAFHb7fwHPfxjsTPVmYXLOdfcr4' +
   'MQmbklOUuTLIy76Ja7XH5rzlmsBB76xsrED_EnQw2m2LpB3t78';
 
+/** GOLDEN_PARAMS as encoded since the contact keys (GOLDEN_PARAMS must still open). */
+const GOLDEN_PARAMS_CONTACT =
+  'h1.dVTNzpswEHyVymcHAUk-tTn32J4q9RJxcMAhlsCmtklVobx7Z_2TkDTNAcjueHZ3dmBhnXSq1-ywsLOxo_DswC6' +
+  'y6-XF9JuU4-wqrVMGqIozLUYJUG-GTupPk7BidIB0srcSCSCcGKdBOjzXnA1iPHWCHcqi3nN2Mt0fqjUKh3xZlOWWM' +
+  '6Wl9QqY45Ei-NW85GXDj7jGwDb_zYG6aTgbpbuwg56HgTPRdbL7HmgX5q3QbhAePYvhzls9s75wVsRojV-fehxY3Zt' +
+  'brPyjFQMNXOwREMpSYUjilMeIVVHTvL-V7sBUFvtIsSrw1YqeUv8kvqkzthBaDh3jXgPQzw7hhTkpQbmDtEr7XA7oH' +
+  'ZAVcCeRSlZ829zQWm_FNYH45kvxGaSAKa2gOcZc2GRAEtYLBBpF1lgldWwo98iJ_CoH02ay2LjQ_TwI-_M1g8pOjUG' +
+  'U2SYmKNJhiDgaO09Y1kdJHZqZmsaj88ICUUMw1hq00JIjnTcTPHa2qo1EJCiz0nnl5xRBvbMKCk1WGWyDudEYf2GUM' +
+  'LbFqhY8emN_zekZU_Yqe58A0ShZ9bLe09JJf75JiafwNobh1qfwLobhrxSGSrns2orByfdTuUiusspsg-Ufv1Q3F14' +
+  'hU-k3J-7I4ImLgqSWlnXE8EoOUD-JAFkmEi-4-_H-0r6wDBK2Kj5u_Ah7wWC4Ey_f06XGteEhgMQSie5fCCfDdpLxi' +
+  'jeuw0tUvLwxtDxrgo3eHoQELwfjsdv_G3j-IsEzxRvDpJrr6VfASUzSslQky5dWnPWLXK8fQOet1D0SZGGoSBPgy4M' +
+  'Z2tk6It_e_gI';
+
 describe('a version-1 link with params entries and the newer keys', () => {
   it('is the pinned text', () => {
-    expect(encodeLink(paramsDesign(), { cursor: 3 })).toBe(GOLDEN_PARAMS);
+    expect(encodeLink(paramsDesign(), { cursor: 3 })).toBe(GOLDEN_PARAMS_CONTACT);
   });
 
   it('the pinned text opens to the design, its history and cursor', () => {
@@ -160,6 +194,8 @@ describe('a version-1 link with params entries and the newer keys', () => {
     if (!result.ok) throw new Error(result.message);
     expect(result.content.design.fit.prior).toBe('paper');
     expect(result.content.design.sim.start).toBe(0);
+    expect(result.content.design.sim.contact).toBe('stop');
+    expect(result.content.design.sim.friction).toBe(0.5);
     expect(result.content.design.air.gust.intensity).toEqual([0, 0]);
     expect(result.content.presetDefaulted).toEqual([]);
   });

@@ -131,14 +131,37 @@ const GOLDEN =
   'r5zBy1Er55AuG18aEbWRMTViRtZudoD8BdoTHlGNYlAkL3WQux7JZVBzF8IL-8V_pygJrPQUvwk0ZhebEWfAo6oa' +
   'eL1eIGb5EgSXsUHKbqqgLlhKyKT79-GHkftxailZ9r_mST4-_f3Pw';
 
+/** The small scene as encoded since its designs carry the contact keys (GOLDEN must still open). */
+const GOLDEN_CONTACT =
+  'h1.VVPZjqNIEPwXP5tWcRmYN4M5zGFsLmNaI8QNBgOGwhyt_vfFvTPS7ltVRmRGRKnya9NHSZ1sfn1t0qZ7BHDza5M' +
+  'ncZbkTYb8C203r6Tri6be_EK3mzp4rOw_XdtN8iggTLp3f58H7RsKm2kFVvyn_gm2-Bb83m76YlnRT2wLPsgt9vt7p' +
+  'TRDveoRYLvpkioJ-je-0t_kJIl_5F5BVwTwR_xrA4tq5eMrfw7GFabXU98W_xqDedesRfCB_dUCHyi5ygTFj704qfs' +
+  'Cziv3A8PI7WYs6lXiE92CH3vZ0K-z1xR_lYvV_5-Oz7fldfBKC4OfLvABfkKs47NujbHWVi_x0P3xSm83adu_va6MO' +
+  'OmLrF5vn1-bqqjL9xOjH6GjsnfYZ8J5doq7PvUntIRLjYv4c0pFFlKHUc7GnggNt8IXmJmS5z6AzpMUwEfylU9lWAV' +
+  'W2KeibsW3XqO0cQjaxZmineTq5_7ZjnWx2wXarLm5GfimgvmBadcoH6H6aNueibiOOZwjWveq_hUqp8pz-FTHh4VQk' +
+  'aYHT61XCiFY-qwRxgy6RmT4bDMMek7mPh0HGqz33hMhscnwe1X34Hm3tGUpkJXkWaNQnAwHgMN0IEtjEUv7SBOiGHI' +
+  'iekDimqWFRWN0F2pZo-nnXefo_vVydBjdSEI7s7JddkSx49VOFepoCgVM9x3owsY7wBGq2oMMBxSJlOoA4C4JwhnMB' +
+  'NNkF2INHaFtjto1LzINVJvz_cbx1KSwdM-9onoaTwh-mDGzTBVx9LJLwEnGQT9EcYYnNKwpaW9xLomprJSdULwh4R2' +
+  'yWJ3nzExczhF1P8xIxvo4Jt4qkb_ZorHMe0Qm0YuhmN1LeQDFT2t1KF3CvSZX_6EWIK7TPn0IhDyrumvc6tYU-7jkM' +
+  'VUWvTFpCTrimxlPnAqLqW7ueBeovfU06ThxAcnjBiHyPHHgyhl91XptzgRM6YLOAWv4KQcJUWbZkGMyYRrPA-X77Lh' +
+  'u35gUWf7ele_t__-crFq9NgrqrKIYVcqqsUfbmbU8UzDjxS4fmoTNj-xZx7Uv9mxpO-Xiv7Rk0ZGSLwn9-jLd6G5gR' +
+  '4cCrWg9RG_SXtowzRnJIUN5cbxTkQTqRT5aDcNbt1a_dReOK_Wz-myswxAIPJ04kHgad9TbmaflxLC3naAThjc5uVr' +
+  'EFpc0D_uV0cdXc5vnLAwIEtnDalTBfjzINzjKjNpaQdnJzhIAqTSxsjyXXfsU7yxi8ovbOop91XVyGtvo5WQIPipNP' +
+  'QN_AvJ-QNLn80aRdjlobanWaMBOOEt4kckWHXvZncwZBnucVuWLZ1InfjlfaeVKpj4I95R-MWWG6anGnOQpuzjNNZg' +
+  'mx5Sc4gbEKReNOR-S-K5pFdkDlWlI5640xO6KiDQjQHHcC5ZB5ssY8yFCUZU2BTfP5RmZu6i91JsDLCXMFZ47jpDSX' +
+  'oDZILmqn-WjsW_HicuAuG77ZOHPUjavEsljj_vOjwY6T3PJe4ZIiyhX3ZknxK443YD0ThVpYd9xXs5n8_S0pbBUqln' +
+  'nT3Uexu6VAN1OZEz8uIOcdr6DhOksT1uyaH-xBjxVxcFB6SSRxPNsa_c0kCChSHujuzHNfbjrcn5g4td_fhr6_fv7H' +
+  'w';
+
 describe('a scene link', () => {
   it('is the pinned text for the small scene, and opens to it', () => {
     const link = encodeSceneLink(scene());
-    expect(link).toBe(GOLDEN);
+    expect(link).toBe(GOLDEN_CONTACT);
     const decoded = decodeSceneLink(sceneLinkUrl('https://example.org/hedgehog/', GOLDEN));
     if (!decoded.ok) throw new Error(decoded.message);
     const { designs, ...settings } = scene();
-    expect(decoded.content.settings).toEqual(settings);
+    // The scene reader's contact and set defaults (a scene settles on the ground alone).
+    expect(decoded.content.settings).toEqual({ ...settings, contact: 'settle', set: null });
     expect(decoded.content.designs.map((d) => d.weight)).toEqual([3, 1]);
     decoded.content.designs.forEach((d, j) => {
       const inner = decodeLink(d.link);

@@ -206,6 +206,8 @@ describe('the objects of a scene', () => {
       fps: 30,
       ground: 0,
       start: draw.release,
+      // A scene's contact for every object: "settle" where the scene does not say.
+      contact: 'settle',
     });
     expect(d.air.wind).toEqual([1.5, 0, 0]);
     expect(d.air.gust).toEqual({ seed: 3, intensity: [0.8, 0.3], band: [0.05, 2] });

@@ -39,6 +39,18 @@ describe('a valid scene', () => {
     expect(scene.variation).toEqual({ tilt: 30, yaw: 180, spin: 2, throw: 0.3, size: 0.15 });
   });
 
+  it('reads contact and the set: "settle" and none where absent', () => {
+    const input = sceneInput();
+    input.contact = 'stop';
+    input.set = { mesh: 'yard/table.obj', scale: 0.01, up: 'z' };
+    const { scene, ignored } = parseScene(input, files);
+    expect(ignored).toEqual([]);
+    expect(scene.contact).toBe('stop');
+    expect(scene.set).toEqual({ mesh: 'yard/table.obj', scale: 0.01, up: 'z' });
+    input.set = { mesh: 'table.glb' };
+    expect(parseScene(input, files).scene.set).toEqual({ mesh: 'table.glb', scale: 1, up: 'y' });
+  });
+
   it('gives the defaults of a minimal scene', () => {
     const { scene } = parseScene({
       designs: [{ design: JSON.parse(designText) }],
@@ -54,6 +66,8 @@ describe('a valid scene', () => {
       fps: 60,
       variation: { tilt: 0, yaw: 0, spin: 0, throw: 0, size: 0 },
       air: { density: 1.225, wind: [0, 0, 0], gust: { intensity: [0, 0] } },
+      contact: 'settle',
+      set: null,
     });
     expect(scene.designs[0].weight).toBe(1);
   });
@@ -249,6 +263,11 @@ export const BAD_SCENES: [string, (s: any) => void, string][] = [
   ['fps zero', (s) => (s.fps = 0), 'fps: 0 is out of range'],
   ['ground a string', (s) => (s.ground = 'low'), 'ground: expected a number'],
   ['name not a string', (s) => (s.name = 3), 'name: expected a string'],
+  ['contact unknown', (s) => (s.contact = 'bounce'), 'contact: expected "stop" or "settle"'],
+  ['set without a mesh', (s) => (s.set = { scale: 1 }), 'set.mesh: missing'],
+  ['set mesh empty', (s) => (s.set = { mesh: '' }), 'set.mesh: expected a file name'],
+  ['set scale zero', (s) => (s.set = { mesh: 'a.obj', scale: 0 }), 'set.scale: 0 must be in'],
+  ['set up x', (s) => (s.set = { mesh: 'a.obj', up: 'x' }), 'set.up: expected "y" or "z"'],
 ];
 
 describe('bad scenes', () => {

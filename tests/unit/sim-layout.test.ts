@@ -62,6 +62,8 @@ function cases(f: LayoutField): { inside: unknown[]; outside: unknown[] } {
     v[0] = x;
     return v;
   };
+  // A key of words (sim.contact): each word in, a number or another word out.
+  if (f.choices) return { inside: [...f.choices], outside: [0, 1, 'bounce', ''] };
   switch (f.check) {
     case 'scalar':
       return {

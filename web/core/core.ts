@@ -22,7 +22,7 @@ export type FitPriorName = keyof typeof FIT_PRIORS;
 
 /** Doubles in hh_simulate's parameter block (HH_SIM_PARAMS of sim_layout.h). */
 export const SIM_PARAMS = SIM_PARAM_COUNT;
-export const SIM_ENDS = ['duration', 'ground', 'diverged'] as const;
+export const SIM_ENDS = ['duration', 'ground', 'diverged', 'rest'] as const;
 export type SimEnd = (typeof SIM_ENDS)[number];
 
 /** A triangle mesh: vertices x y z per row, triangles as three vertex indices. */
@@ -57,6 +57,8 @@ export interface SimulationInput {
   torque: Float64Array;
   /** Body-frame vertices for ground contact; empty: the centre of mass. */
   contactVertices?: Float64Array;
+  /** The set a settling run (sim.contact "settle") also lands on (createSet); none: the ground. */
+  set?: ContactSet;
   exact?: boolean;
 }
 
@@ -171,11 +173,13 @@ export class HedgehogCore {
     );
     if (!(maxFrames > 0)) throw new CoreError(this.lastError() || 'bad duration or fps');
     const vertices = input.contactVertices ?? new Float64Array(0);
+    if (input.set?.destroyed) throw new CoreError('set: used after it was destroyed');
+    const set = input.set?.handle ?? 0;
     const [frames, count, end] = this.run(
       [{ data: input.params }, { data: input.force }, { data: input.torque }, { data: vertices }],
       [maxFrames * FRAME_STRIDE, 1, 1],
       ([p, f, t, v], [o, c, e]) =>
-        this.wasm._hh_simulate(
+        this.wasm._hh_simulate_on_set(
           p,
           input.degree,
           f,
@@ -183,6 +187,7 @@ export class HedgehogCore {
           vertices.length ? v : 0,
           vertices.length / 3,
           input.exact ? 1 : 0,
+          set,
           o,
           maxFrames,
           c,
@@ -199,6 +204,30 @@ export class HedgehogCore {
     if (result.end === 'diverged')
       result.note = this.wasm.UTF8ToString(this.wasm._hh_last_run_note());
     return result;
+  }
+
+  /**
+   * A set (formats.md: a static triangle mesh, world coordinates) held in the core with its
+   * bounding-volume hierarchy, for simulate's `set`; destroy() frees it. CoreError where the
+   * mesh is unusable (no triangles, a bad index, a non-finite coordinate, too many triangles).
+   */
+  createSet(mesh: TriangleMesh): ContactSet {
+    let handle = 0;
+    this.run([{ data: mesh.vertices }, { data: mesh.triangles, int: true }], [], ([v, t]) => {
+      handle = this.wasm._hh_set_create(v, mesh.vertices.length / 3, t, mesh.triangles.length / 3);
+      return handle > 0 ? 0 : 1;
+    });
+    return new ContactSet(this, handle);
+  }
+
+  /** The contact hull of body-frame vertices (at most 48 points, x y z rows; sim/contact_hull.h). */
+  contactHull(vertices: Float64Array, maxPoints = 48): Float64Array {
+    let count = 0;
+    const [out] = this.run([{ data: vertices }], [maxPoints * 3], ([v], [o]) => {
+      count = this.wasm._hh_contact_hull(v, vertices.length / 3, maxPoints, o);
+      return count > 0 ? 0 : 1;
+    });
+    return out.slice(0, count * 3);
   }
 
   /**
@@ -331,6 +360,21 @@ export class HedgehogCore {
 
   private expectLength(what: string, data: ArrayLike<number>, n: number): void {
     if (data.length !== n) throw new CoreError(`${what}: expected ${n} values, got ${data.length}`);
+  }
+}
+
+/** A set held in the core (HedgehogCore.createSet): a handle to pass to simulate. */
+export class ContactSet {
+  destroyed = false;
+  constructor(
+    private readonly core: HedgehogCore,
+    readonly handle: number,
+  ) {}
+
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    this.core.wasm._hh_set_destroy(this.handle);
   }
 }
 

@@ -58,6 +58,24 @@ export interface HedgehogWasm {
     end: Ptr,
   ): number;
 
+  _hh_simulate_on_set(
+    params: Ptr,
+    degree: number,
+    force: Ptr,
+    torque: Ptr,
+    vertices: Ptr,
+    nVertices: number,
+    mode: number,
+    set: number,
+    frames: Ptr,
+    maxFrames: number,
+    frameCount: Ptr,
+    end: Ptr,
+  ): number;
+  _hh_set_create(vertices: Ptr, nVertices: number, triangles: Ptr, nTris: number): number;
+  _hh_set_destroy(set: number): void;
+  _hh_contact_hull(vertices: Ptr, nVertices: number, maxPoints: number, out: Ptr): number;
+
   _hh_mass_properties(
     vertices: Ptr,
     nVertices: number,

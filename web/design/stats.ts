@@ -316,7 +316,11 @@ export function motionStats(
     tilt_max: tiltMax,
     spin_rate: spinRate,
     turns,
-    landing: end === 'ground' ? { x: last.position[0], z: last.position[2], t: last.t } : null,
+    // A settled fall's landing is where it came to rest, and when (the end of its trajectory).
+    landing:
+      end === 'ground' || end === 'rest'
+        ? { x: last.position[0], z: last.position[2], t: last.t }
+        : null,
     regime,
   };
 }

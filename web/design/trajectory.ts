@@ -3,8 +3,9 @@
 import { jsonNumber, writeJson } from './json-writer.js';
 import type { Quat, Vec3 } from './types.js';
 
-/** Why a run ended: its duration, ground contact, or a non-finite or too fast state. */
-export type TrajectoryEnd = 'duration' | 'ground' | 'diverged';
+/** Why a run ended: its duration, ground contact (sim.contact "stop"), a non-finite or too
+ *  fast state, or at rest after settling (sim.contact "settle"). */
+export type TrajectoryEnd = 'duration' | 'ground' | 'diverged' | 'rest';
 
 export interface Frame {
   /** s. */

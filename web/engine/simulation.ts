@@ -1,7 +1,7 @@
 // A design's falling motion: the core's simulation input packed from the design (the layout
 // of sim-layout.ts, generated into the core's sim_layout.h) and its frames unpacked into the
 // trajectory of formats.md.
-import type { HedgehogCore, SimulationResult } from '../core/core.js';
+import type { ContactSet, HedgehogCore, SimulationResult } from '../core/core.js';
 import { packSimulation } from '../design/layout-values.js';
 import { framesFromFlat } from '../design/trajectory.js';
 import type { Trajectory } from '../design/trajectory.js';
@@ -18,6 +18,8 @@ export interface SimulateOptions {
   contactVertices?: Float64Array;
   /** Evaluate the fields exactly at every stage instead of the fast path. */
   exact?: boolean;
+  /** The set a settling fall also lands on (a scene's, HedgehogCore.createSet). */
+  set?: ContactSet;
 }
 
 export function simulateRaw(core: HedgehogCore, design: Design, options: SimulateOptions = {}) {
@@ -28,6 +30,7 @@ export function simulateRaw(core: HedgehogCore, design: Design, options: Simulat
     torque: flat(design.torque.coefficients),
     contactVertices: options.contactVertices,
     exact: options.exact,
+    set: options.set,
   });
 }
 

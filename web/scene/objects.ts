@@ -98,8 +98,9 @@ export type ObjectKeys = Pick<Design, 'name' | 'body' | 'air' | 'initial' | 'sim
 /**
  * Object `draw`'s own keys: its design's body scaled to its size (scaling.ts), its drawn start
  * at scene time `release` (sim.start, the gusts' clock) for the rest of the scene, the scene's
- * air (density, wind, gusts) with its own scaled rotational drag and lift, the scene's ground
- * and fps. Gravity and the step dt stay its design's.
+ * air (density, wind, gusts) with its own scaled rotational drag and lift, the scene's ground,
+ * fps and contact (sim.contact). Gravity, the step dt, friction and restitution stay its
+ * design's.
  */
 export function objectKeys(scene: Scene, draw: ObjectDraw, kind: BodyKind): ObjectKeys {
   const base = scene.designs[draw.design].design;
@@ -121,6 +122,7 @@ export function objectKeys(scene: Scene, draw: ObjectDraw, kind: BodyKind): Obje
       fps: scene.fps,
       ground: scene.ground,
       start: draw.release,
+      contact: scene.contact,
     },
   };
 }

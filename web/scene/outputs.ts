@@ -30,7 +30,16 @@ function objectEntry({ draw, keys, trajectory }: SceneObject) {
       rotationalLift: air.rotationalLift,
     },
     initial: keys.initial,
-    sim: { start: sim.start, duration: sim.duration, dt: sim.dt, fps: sim.fps, ground: sim.ground },
+    sim: {
+      start: sim.start,
+      duration: sim.duration,
+      dt: sim.dt,
+      fps: sim.fps,
+      ground: sim.ground,
+      contact: sim.contact,
+      friction: sim.friction,
+      restitution: sim.restitution,
+    },
     end: trajectory.end,
     frames: trajectory.frames,
   };
@@ -46,6 +55,8 @@ export function sceneResultJson(run: SceneRun): string {
     seed: scene.seed,
     duration: scene.duration,
     fps: scene.fps,
+    contact: scene.contact,
+    set: scene.set,
     designs: scene.designs.map((d, j) => ({
       name: d.design.name,
       source: d.source,

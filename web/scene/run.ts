@@ -2,7 +2,7 @@
 // a pool of workers through the same simulateObject), and the results in object order. Every
 // object depends on the scene and its own draws only, so the result is the same for a seed
 // whatever runs the objects and in whichever order they finish.
-import type { HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.js';
+import type { ContactSet, HedgehogCore, SimulationResult, TriangleMesh } from '../core/core.js';
 import type { Trajectory } from '../design/trajectory.js';
 import { FRAME_STRIDE } from '../design/trajectory.js';
 import type { Design } from '../design/types.js';
@@ -33,6 +33,8 @@ export interface PreparedScene {
   draws: ObjectDraw[];
   /** What opening the designs noted (a stand-in mesh), for the user. */
   notes: string[];
+  /** The set in scene coordinates (set-mesh.ts), or null: the objects meet the ground only. */
+  set: TriangleMesh | null;
 }
 
 /** The scene's designs opened as `hedgehog simulate` opens a design file (engine/design-document.ts). */
@@ -60,6 +62,7 @@ export async function prepareScene(
   core: HedgehogCore,
   source: AssetSource,
   given: Scene,
+  set: TriangleMesh | null = null,
 ): Promise<PreparedScene> {
   const notes: string[] = [];
   const scene = await openedDesigns(core, source, given, notes);
@@ -73,7 +76,8 @@ export async function prepareScene(
     standIn.push(localBodyMesh(entry.design)?.placeholder === true);
   }
   checkSceneObjects(scene, kinds);
-  return { scene, kinds, meshes, standIn, draws: drawObjects(scene), notes };
+  if (set) setOf(core, set); // the core's own checks of the mesh, before any object runs
+  return { scene, kinds, meshes, standIn, draws: drawObjects(scene), notes, set };
 }
 
 /** Object i's design (formats.md: an ordinary design whose simulate gives its frames). */
@@ -88,9 +92,20 @@ export function preparedObjectKeys(prepared: PreparedScene, index: number): Obje
   return objectKeys(prepared.scene, draw, prepared.kinds[draw.design]);
 }
 
+/** The core's copy of a set (with its hierarchy), made once per core and mesh. */
+const coreSets = new WeakMap<TriangleMesh, WeakMap<HedgehogCore, ContactSet>>();
+function setOf(core: HedgehogCore, mesh: TriangleMesh): ContactSet {
+  let byCore = coreSets.get(mesh);
+  if (!byCore) coreSets.set(mesh, (byCore = new WeakMap()));
+  let set = byCore.get(core);
+  if (!set) byCore.set(core, (set = core.createSet(mesh)));
+  return set;
+}
+
 /**
  * Object i's fall: its design simulated with the contact vertices `hedgehog simulate` uses
- * for that design (its design's mesh scaled by its body.meshScale, engine/body-mesh.ts).
+ * for that design (its design's mesh scaled by its body.meshScale, engine/body-mesh.ts), on
+ * the scene's set where it has one.
  */
 export function simulateObject(
   core: HedgehogCore,
@@ -110,6 +125,7 @@ export function simulateObject(
   const mesh = prepared.standIn[j] ? localBodyMesh(design)!.mesh : prepared.meshes[j];
   return simulateRaw(core, design, {
     contactVertices: mesh ? scaledMesh(mesh, design.body.meshScale).vertices : undefined,
+    set: prepared.set ? setOf(core, prepared.set) : undefined,
   });
 }
 

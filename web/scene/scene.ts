@@ -1,6 +1,7 @@
 // The scene of formats.md ("Scene file", format version 1): many bodies falling together, one
 // or more designs dropped from an emitter with seeded variation, in one shared air, exported
 // as one animation. These are the checked, normalised values (validate.ts reads them).
+import type { ContactMode } from '../design/sim-layout.js';
 import type { Design, Vec3 } from '../design/types.js';
 
 /** How a design's mass and inertia scale with its size (scaling.ts). */
@@ -59,6 +60,16 @@ export interface SceneAir {
   gust: SceneGust;
 }
 
+/** The scene's set (formats.md): a static mesh file bodies land on, and how it is placed. */
+export interface SceneSet {
+  /** OBJ, STL, glTF or GLB file, relative to the scene file. */
+  mesh: string;
+  /** File units to metres, > 0. */
+  scale: number;
+  /** The file's up axis (turned to +y). */
+  up: 'y' | 'z';
+}
+
 export interface Scene {
   format: 'hedgehog-scene';
   version: 1;
@@ -79,6 +90,10 @@ export interface Scene {
   duration: number;
   /** Frames per second of every object and of the animation. */
   fps: number;
+  /** sim.contact of every object: "settle" (the default of a scene) or "stop". */
+  contact: ContactMode;
+  /** The set bodies land on, or null (the ground only). */
+  set: SceneSet | null;
 }
 
 /** Most objects one scene holds (formats.md / issue 9: a count over 5000 is refused). */

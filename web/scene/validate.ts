@@ -19,7 +19,8 @@ import {
   readString,
   type JsonObject,
 } from '../design/readers.js';
-import { layoutField } from '../design/sim-layout.js';
+import { CONTACT_MODES, layoutField } from '../design/sim-layout.js';
+import type { ContactMode } from '../design/sim-layout.js';
 import type { Design, Vec3 } from '../design/types.js';
 import { parseDesign } from '../design/validate.js';
 import { emitterBottom } from './emitter.js';
@@ -32,6 +33,7 @@ import type {
   SceneAir,
   SceneDesign,
   SceneGust,
+  SceneSet,
   Variation,
 } from './scene.js';
 import { MAX_SCENE_COUNT } from './scene.js';
@@ -252,7 +254,38 @@ const TOP_KEYS = [
   'ground',
   'duration',
   'fps',
+  'contact',
+  'set',
 ];
+
+/** Largest scale of a set's file units to metres. */
+export const MAX_SET_SCALE = 1e4;
+
+/** `contact`: "settle" where absent (formats.md: the default of a scene). */
+function readContact(value: unknown): ContactMode {
+  if (value === undefined) return 'settle';
+  if (typeof value !== 'string' || !(CONTACT_MODES as readonly string[]).includes(value)) {
+    fail('contact', `expected "stop" or "settle", got ${describe(value)}`);
+  }
+  return value as ContactMode;
+}
+
+/** `set`: {"mesh": file, "scale": 1, "up": "y"}, or null where absent. */
+function readSet(value: unknown, ignored: string[]): SceneSet | null {
+  if (value === undefined || value === null) return null;
+  const get = section(value, 'set', ignored, ['mesh', 'scale', 'up']);
+  const mesh = get('mesh');
+  if (mesh === undefined) fail('set.mesh', 'missing (the set mesh file, relative to the scene)');
+  const name = readString(mesh, 'set.mesh');
+  if (name === '') fail('set.mesh', 'expected a file name');
+  const scale = get('scale') === undefined ? 1 : readNumber(get('scale'), 'set.scale');
+  if (!(scale > 0 && scale <= MAX_SET_SCALE)) {
+    fail('set.scale', `${scale} must be in (0, ${MAX_SET_SCALE}]`);
+  }
+  const up = get('up') ?? 'y';
+  if (up !== 'y' && up !== 'z') fail('set.up', `expected "y" or "z", got ${describe(up)}`);
+  return { mesh: name, scale, up };
+}
 
 /**
  * A checked scene from a parsed JSON value. `files` reads the designs named by file (absent:
@@ -299,6 +332,8 @@ export function parseScene(input: unknown, files?: DesignFiles): SceneReading {
     ground,
     duration,
     fps,
+    contact: readContact(get('contact')),
+    set: readSet(get('set'), ignored),
   };
   return { scene, ignored };
 }

@@ -58,9 +58,10 @@ export class FallRunner {
   }
 }
 
-/** The ground contact of a fall; null where it ended otherwise (duration, diverged). */
+/** The ground contact of a fall (or, for a settled fall, where it came to rest); null where it
+ *  ended otherwise (duration, diverged). */
 export function groundHit(result: SimulationResult): GroundHit | null {
-  if (result.end !== 'ground' || result.frameCount === 0) return null;
+  if ((result.end !== 'ground' && result.end !== 'rest') || result.frameCount === 0) return null;
   const o = (result.frameCount - 1) * FRAME_STRIDE;
   const p = o + FRAME_OFFSETS.position;
   return { x: result.frames[p], z: result.frames[p + 2], t: result.frames[o + FRAME_OFFSETS.t] };

@@ -378,9 +378,12 @@ export class App {
       this.lambda = snapshot.params.lambda;
       this.showLambda();
     }
-    const end = { ground: 'lands', duration: 'still falling at the end', diverged: 'diverged' }[
-      trajectory.end
-    ];
+    const end = {
+      ground: 'lands',
+      duration: 'still falling at the end',
+      diverged: 'diverged',
+      rest: 'comes to rest',
+    }[trajectory.end];
     const last = trajectory.frameCount - 1;
     this.preview.summary(
       `${(last / trajectory.fps || 0).toFixed(2)} s · ${end}${snapshot.preview ? ' · preview' : ''}`,
