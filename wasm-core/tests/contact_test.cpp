@@ -250,7 +250,7 @@ TEST_CASE("contact: a table-top set holds the plates dropped over it; the others
   hh_set_destroy(table);
 }
 
-TEST_CASE("contact: a plate mostly past the table's edge tips off it and rests on the ground") {
+TEST_CASE("contact: a plate with its centre past the table's edge tips off it and rests on the ground") {
   Vec v;
   std::vector<int> f;
   box_mesh(Vec3(-0.5, 0.72, -0.5), Vec3(0.5, 0.75, 0.5), v, f);
@@ -258,7 +258,7 @@ TEST_CASE("contact: a plate mostly past the table's edge tips off it and rests o
   REQUIRE(table > 0);
   Setup s{Plate()};
   s.set_handle = table;
-  s.set(HH_P_POSITION, {0.52, 1.0, 0});  // its centre 2 cm past the edge x = 0.5, 1 cm over
+  s.set(HH_P_POSITION, {0.51, 1.0, 0});  // its centre 1 cm past the edge x = 0.5, 2 cm over
   const Run r = run(s);
   CHECK(r.end == HH_END_REST);
   CHECK(std::abs(lowest(s.vertices, r.last())) < 1e-3);

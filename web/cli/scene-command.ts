@@ -60,7 +60,10 @@ function setBeside(scenePath: string, scene: Scene): TriangleMesh | null {
   try {
     const size = statSync(file).size;
     if (size > MAX_IMPORT_BYTES) {
-      fail('set.mesh', `${scene.set.mesh}: the file is larger than ${MAX_IMPORT_BYTES / 2 ** 20} MB`);
+      fail(
+        'set.mesh',
+        `${scene.set.mesh}: the file is larger than ${MAX_IMPORT_BYTES / 2 ** 20} MB`,
+      );
     }
     bytes = readFileSync(file);
   } catch (error) {

@@ -38,6 +38,9 @@ export const PARAM_LABELS: Readonly<Record<string, ParamLabel>> = {
   'sim.fps': { label: 'frame rate', unit: 'fps' },
   'sim.ground': { label: 'ground height', unit: 'm' },
   'sim.start': { label: 'start time', unit: 's' },
+  'sim.contact': { label: 'contact', unit: '' },
+  'sim.friction': { label: 'friction', unit: '' },
+  'sim.restitution': { label: 'restitution', unit: '' },
   lambda: { label: 'λ', unit: '' },
   'fit.prior': { label: 'fit prior', unit: '' },
 };

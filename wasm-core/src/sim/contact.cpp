@@ -90,10 +90,7 @@ void ContactSolver::add_set_hits(int point, const Vec3& from, const Vec3& to,
       sigma = s_from > 0 ? 1 : -1;
     } else {
       const double up = -down.dot(t.normal);
-      if (std::abs(up) > 0.2)
-        sigma = up > 0 ? 1 : -1;
-      else
-        sigma = s_to <= s_from ? 1 : -1;
+      sigma = std::abs(up) > 0.2 ? (up > 0 ? 1 : -1) : 1;  // the upper side, a wall's front
     }
     const double g_from = sigma * s_from, g_to = sigma * s_to;
     if (g_to >= kContactMargin || g_from < -kSideTolerance) return;

@@ -7,9 +7,12 @@
 //      triangle's plane on the side it came from, the point where it crosses the plane (or
 //      P's foot on it) inside the triangle. The side: the side of the triangle's plane the
 //      point was on at the step's start; within kSideTolerance of the plane, the upper side
-//      (against gravity; for a wall, the side it comes from). Triangles are two-sided, so
-//      that a set's winding does not matter. Per hull point the deepest surface and up to
-//      two more whose normals differ (a corner) are kept.
+//      (against gravity) of a triangle that faces up or down (|n . g| > 0.2 |g|), the front
+//      (by its winding) of a wall. Triangles are two-sided away from their plane, so that a
+//      set's winding matters only for a point on a wall's plane (there one side for every
+//      point, so that a body is never held in a wall's plane by contacts from both sides).
+//      Per hull point the deepest surface and up to two more whose normals differ (a corner)
+//      are kept.
 //   2. Velocity (sequential impulses, kVelocityIterations sweeps): each contact's normal
 //      impulse lambda_n >= 0 makes the point's normal velocity at least its target: -e v_n
 //      for an approach faster than kBounceSpeed (e = sim.restitution), else 0, and for a
