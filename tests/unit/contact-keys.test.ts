@@ -60,7 +60,7 @@ describe('the contact keys', () => {
     const entry = makeParamsEntry(state, { 'sim.contact': 'settle', 'sim.friction': 0.2 });
     expect(entry?.set).toEqual({ 'sim.contact': 'settle', 'sim.friction': 0.2 });
     expect(entry?.from).toEqual({ 'sim.contact': 'stop', 'sim.friction': 0.5 });
-    const after = { ...state, ...entry!.set };
+    const after = { ...state, ...(entry!.set as Record<string, string | number>) };
     expect(packParams(after)[SIM_OFFSETS['sim.contact']]).toBe(1);
     expect(describeEntry(entry!)).toContain('contact stop → settle');
     expect(() => makeParamsEntry(state, { 'sim.contact': 'glue' })).toThrow(/"stop" or "settle"/);

@@ -17,7 +17,10 @@ import { cliSandbox } from './cli-runner.js';
 const { file, hedgehog } = cliSandbox('hedgehog-scene-set-');
 
 const TOP = 0.75;
-/** A table top: a 1.2 × 0.03 × 0.8 m slab whose top is at y = 0.75, as an OBJ (outward faces). */
+/**
+ * A table top: a 1.2 × 0.03 × 0.8 m slab whose top is at y = 0.75, as an OBJ; inside-out (every
+ * face wound inward, as some exporters write), which the scene reader turns outward.
+ */
 function tableObj(): string {
   const [x0, x1, y0, y1, z0, z1] = [-0.6, 0.6, TOP - 0.03, TOP, -0.4, 0.4];
   const v = [];
@@ -33,7 +36,7 @@ function tableObj(): string {
   return (
     v.map((p) => `v ${p.join(' ')}`).join('\n') +
     '\n' +
-    quads.map((q) => `f ${q.map((i) => i + 1).join(' ')}`).join('\n') +
+    quads.map((q) => `f ${[...q].reverse().map((i) => i + 1).join(' ')}`).join('\n') +
     '\n'
   );
 }

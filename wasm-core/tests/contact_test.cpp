@@ -346,3 +346,37 @@ TEST_CASE("set BVH: the triangles near a box are those a brute-force search find
     CHECK(found == expected);
   }
 }
+
+TEST_CASE("contact: plates spinning down around the table's edge all come to rest lying flat") {
+  Vec v;
+  std::vector<int> f;
+  const double top = 0.75;
+  box_mesh(Vec3(-0.5, top - 0.03, -0.5), Vec3(0.5, top, 0.5), v, f);
+  const int table = hh_set_create(v.data(), int(v.size() / 3), f.data(), int(f.size() / 3));
+  REQUIRE(table > 0);
+  const Plate plate;
+  int on_table = 0, on_ground = 0;
+  for (int k = 0; k < 40; ++k) {
+    CAPTURE(k);
+    Setup s(plate);
+    s.set_handle = table;
+    s.drag(0.002);
+    s.set(HH_P_DURATION, {8});
+    s.set(HH_P_FPS, {100});
+    // Within 6 cm of the edge x = 0.5, tilted and spinning (deterministic spread).
+    s.set(HH_P_POSITION, {0.5 + 0.06 * std::sin(1.7 * k), 1.2, 0.3 * std::cos(2.3 * k)});
+    const Quat q = about_x(170 * std::abs(std::sin(0.9 * k)));
+    s.set(HH_P_ORIENTATION, {q[0], q[1], q[2], q[3]});
+    s.set(HH_P_ANGULAR_VELOCITY, {6 * std::sin(k), 4 * std::cos(3 * k), 8 * std::sin(5 * k)});
+    const Run r = run(s);
+    CHECK(r.end == HH_END_REST);
+    CHECK(tilt_deg(r.last()) < 3);
+    const double rest = lowest(s.vertices, r.last());
+    const bool table_top = std::abs(rest - top) < 1e-3;
+    CHECK((table_top || std::abs(rest) < 1e-3));
+    (table_top ? on_table : on_ground)++;
+  }
+  CHECK(on_table > 5);
+  CHECK(on_ground > 5);
+  hh_set_destroy(table);
+}

@@ -24,7 +24,7 @@ void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
   t2 = n.cross(t1);
 }
 
-// The unit direction gravity pulls along (down for the upper-side rule and the support test).
+// The unit direction gravity pulls along (for the support test).
 Vec3 down_of(const BodyParams& body) {
   const double g = body.gravity.norm();
   return g > 0 ? Vec3(body.gravity / g) : Vec3(0, -1, 0);
@@ -69,8 +69,7 @@ ContactSolver::ContactSolver(ContactHull hull, ContactSurfaces surfaces,
   contacts_.reserve(hull_.points.size() * 2);
 }
 
-void ContactSolver::add_set_hits(int point, const Vec3& from, const Vec3& to,
-                                 const Vec3& down) {
+void ContactSolver::add_set_hits(int point, const Vec3& from, const Vec3& to) {
   const StaticMesh& set = *surfaces_.set;
   Box query;
   query.add(from);
@@ -81,52 +80,53 @@ void ContactSolver::add_set_hits(int point, const Vec3& from, const Vec3& to,
   // Up to three hits for this point: the deepest first, others only with a differing normal.
   Contact hits[3];
   int count = 0;
-  set.for_each_near(query, [&](int i) {
+  for (const int i : near_) {
     const StaticMesh::Triangle& t = set.triangle(i);
+    if (!set.box(i).meets(query)) continue;
     const double s_from = (from - t.a).dot(t.normal);
     const double s_to = (to - t.a).dot(t.normal);
-    double sigma;
-    if (std::abs(s_from) > kSideTolerance) {
-      sigma = s_from > 0 ? 1 : -1;
-    } else {
-      const double up = -down.dot(t.normal);
-      sigma = std::abs(up) > 0.2 ? (up > 0 ? 1 : -1) : 1;  // the upper side, a wall's front
-    }
+    // The side it came from; on the plane, the front (winding): one side for every point.
+    const double sigma = std::abs(s_from) > kSideTolerance && s_from < 0 ? -1 : 1;
     const double g_from = sigma * s_from, g_to = sigma * s_to;
-    if (g_to >= kContactMargin || g_from < -kSideTolerance) return;
+    if (g_to >= kContactMargin || g_from < -kSideTolerance) continue;
     const Vec3 c = (g_from > 0 && g_to < 0) ? Vec3(from + (g_from / (g_from - g_to)) * (to - from))
                                            : Vec3(to - s_to * t.normal);
-    if (!inside(t, c)) return;
+    if (!inside(t, c)) continue;
     Contact hit;
     hit.point = point;
     hit.normal = sigma * t.normal;
     hit.on_plane = t.a;
     hit.gap = g_to;
-    for (int k = 0; k < count; ++k) {
+    bool merged = false;
+    for (int k = 0; k < count && !merged; ++k) {
       if (hits[k].normal.dot(hit.normal) > 0.9) {
         if (hit.gap < hits[k].gap) hits[k] = hit;
-        return;
+        merged = true;
       }
     }
-    if (count < 3) hits[count++] = hit;
-  });
+    if (!merged && count < 3) hits[count++] = hit;
+  }
   for (int k = 0; k < count; ++k) contacts_.push_back(hits[k]);
 }
 
-void ContactSolver::detect(const Vec3& down, const State& before, const State& after) {
+void ContactSolver::detect(const State& before, const State& after) {
   contacts_.clear();
   const Mat3 r0 = rotation_matrix(before.q), r1 = rotation_matrix(after.q);
   const double reach = hull_.radius + kContactMargin;
   const bool near_ground = std::min(before.x[1], after.x[1]) - reach < surfaces_.ground;
-  bool near_set = false;
+  // The set's triangles near the body's motion in this step: one query of the hierarchy,
+  // then each hull point tests these only.
+  near_.clear();
   if (surfaces_.set) {
     Box body;
     body.add(before.x);
     body.add(after.x);
     body.lo.array() -= reach + kSideTolerance;
     body.hi.array() += reach + kSideTolerance;
-    near_set = body.meets(surfaces_.set->bounds());
+    if (body.meets(surfaces_.set->bounds()))
+      surfaces_.set->for_each_near(body, [&](int i) { near_.push_back(i); });
   }
+  const bool near_set = !near_.empty();
   if (!near_ground && !near_set) return;
   for (int i = 0; i < int(hull_.points.size()); ++i) {
     const Vec3& p = hull_.points[std::size_t(i)];
@@ -142,7 +142,7 @@ void ContactSolver::detect(const Vec3& down, const State& before, const State& a
         contacts_.push_back(c);
       }
     }
-    if (near_set) add_set_hits(i, before.x + r0 * p, to, down);
+    if (near_set) add_set_hits(i, before.x + r0 * p, to);
   }
 }
 
@@ -150,7 +150,7 @@ ContactReport ContactSolver::resolve(const BodyParams& body, const State& before
                                      double h) {
   ContactReport report;
   const Vec3 down = down_of(body);
-  detect(down, before, after);
+  detect(before, after);
   if (contacts_.empty()) return report;
   report.contacts = int(contacts_.size());
 
@@ -243,7 +243,7 @@ void ContactSolver::project(const BodyParams& body, State& y) {
 
 void ContactSolver::project_out(const BodyParams& body, State& y) {
   const State before = y;
-  detect(down_of(body), before, y);
+  detect(before, y);
   if (!contacts_.empty()) project(body, y);
 }
 

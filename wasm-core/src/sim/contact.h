@@ -6,11 +6,12 @@
 //      the segment from its place at the step's start to P, ends within kContactMargin of the
 //      triangle's plane on the side it came from, the point where it crosses the plane (or
 //      P's foot on it) inside the triangle. The side: the side of the triangle's plane the
-//      point was on at the step's start; within kSideTolerance of the plane, the upper side
-//      (against gravity) of a triangle that faces up or down (|n . g| > 0.2 |g|), the front
-//      (by its winding) of a wall. Triangles are two-sided away from their plane, so that a
-//      set's winding matters only for a point on a wall's plane (there one side for every
-//      point, so that a body is never held in a wall's plane by contacts from both sides).
+//      point was on at the step's start; within kSideTolerance of the plane, its front (by
+//      its winding: the outside of an outward-wound solid, which the scene's reader makes
+//      of a closed set, scene/set-mesh.ts). Triangles are two-sided away from their plane,
+//      so a set's winding matters only on it, where it gives one side for every point: a
+//      body is never held in a face's plane by contacts from both sides, nor drawn into a
+//      solid through its underside.
 //      Per hull point the deepest surface and up to two more whose normals differ (a corner)
 //      are kept.
 //   2. Velocity (sequential impulses, kVelocityIterations sweeps): each contact's normal
@@ -98,8 +99,8 @@ class ContactSolver {
     double lambda_n = 0;
     double lambda_t1 = 0, lambda_t2 = 0;
   };
-  void detect(const Vec3& down, const State& before, const State& after);
-  void add_set_hits(int point, const Vec3& from, const Vec3& to, const Vec3& down);
+  void detect(const State& before, const State& after);
+  void add_set_hits(int point, const Vec3& from, const Vec3& to);
   bool supported(const Vec3& down, const State& y) const;
   void project(const BodyParams& body, State& y);
 
@@ -107,6 +108,7 @@ class ContactSolver {
   ContactSurfaces surfaces_;
   ContactMaterial material_;
   std::vector<Contact> contacts_;  // scratch of one resolve
+  std::vector<int> near_;          // the set's triangles near the body in this step
 };
 
 // The rest rule: a body is still in a step where it touches (report.touching > 0), its centre

@@ -54,6 +54,7 @@ class StaticMesh {
     Vec3 normal;  // unit, right-hand rule on a -> b -> c
   };
   const Triangle& triangle(int i) const { return tris_[std::size_t(i)]; }
+  const Box& box(int i) const { return boxes_[std::size_t(i)]; }
 
   // Calls visit(i) for every triangle i whose bounding box meets `query`.
   template <class Visit>
