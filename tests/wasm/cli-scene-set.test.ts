@@ -36,7 +36,15 @@ function tableObj(): string {
   return (
     v.map((p) => `v ${p.join(' ')}`).join('\n') +
     '\n' +
-    quads.map((q) => `f ${[...q].reverse().map((i) => i + 1).join(' ')}`).join('\n') +
+    quads
+      .map(
+        (q) =>
+          `f ${[...q]
+            .reverse()
+            .map((i) => i + 1)
+            .join(' ')}`,
+      )
+      .join('\n') +
     '\n'
   );
 }
@@ -84,6 +92,20 @@ function lowestPoint(vertices: Vec3[], scale: number, f: Frame): Vec3 {
   return best;
 }
 
+/** How deep the frame's deepest vertex is under the ground or inside the table top (m). */
+function depthInside(vertices: Vec3[], scale: number, f: Frame): number {
+  let depth = 0;
+  for (const p of vertices) {
+    const r = rotate(f.orientation, p.map((x) => x * scale) as Vec3);
+    const [x, y, z] = [f.position[0] + r[0], f.position[1] + r[1], f.position[2] + r[2]];
+    depth = Math.max(depth, -y);
+    // Inside the slab: the distance to its nearest face.
+    const inside = Math.min(0.6 - Math.abs(x), 0.4 - Math.abs(z), TOP - y, y - (TOP - 0.03));
+    depth = Math.max(depth, inside);
+  }
+  return depth;
+}
+
 beforeAll(() => {
   expect(hedgehog('preset', 'leaf', '-o', file('leaf.json')).status).toBe(0);
   writeFileSync(file('table.obj'), tableObj());
@@ -112,13 +134,12 @@ describe('hedgehog scene with a set', () => {
       expect(Math.abs(rest[1] - surface)).toBeLessThan(2e-3);
       const normal = rotate(last.orientation, [0, 1, 0]);
       expect(Math.abs(normal[1])).toBeGreaterThan(Math.cos((10 * Math.PI) / 180));
-      // No frame has a point under the table's top (over it) or the ground by more than 1 mm
+      // No vertex of any frame is inside the table top or under the ground by more than 1 mm
       // (and the 1 mm the mesh's vertex mean may be off its centre of mass).
-      for (const f of frames) {
-        const p = lowestPoint(vertices, o.body.meshScale, f);
-        const under = overTable(p) && f.position[1] > TOP - 0.1 ? TOP : 0;
-        expect(p[1]).toBeGreaterThan(under - 2e-3);
-      }
+      let deepest = 0;
+      for (const f of frames)
+        deepest = Math.max(deepest, depthInside(vertices, o.body.meshScale, f));
+      expect(deepest).toBeLessThan(2e-3);
     }
     expect(onTable).toBeGreaterThan(0);
     expect(onTable).toBeLessThan(result.objects.length);
