@@ -108,7 +108,9 @@ describe('a scene run', () => {
         initial: o.initial,
         sim: o.sim,
         force: { coefficients: d.force.coefficients.map((r) => r.map((x) => x * s2)) },
-        torque: { coefficients: d.torque.coefficients.map((r) => r.map((x) => x * s2 * o.size)) },
+        // c_T × s³ with s³ = s² · s as the scene forms it (scaling.ts): a settling fall (the
+        // scene's default) is sensitive to the last bit of its fields, (x s²) s would not do.
+        torque: { coefficients: d.torque.coefficients.map((r) => r.map((x) => x * (s2 * o.size))) },
         origin: undefined,
         history: [],
       });

@@ -202,7 +202,8 @@ function designWith(key: string, value: unknown): Record<string, unknown> {
 describe('the same invalid values refused from both languages, in the same words', () => {
   const quote = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 
-  for (const f of SIM_FIELDS) {
+  // A key of words (sim.contact) is read as its words, not as the block's integer: below.
+  for (const f of SIM_FIELDS.filter((g) => !g.choices)) {
     it(`${f.key}: the core, a design file and a params entry name the key and its range`, () => {
       const document = DesignDocument.fromDesign(core, parseDesign({}));
       const range = `must be ${rangeText(f)}`;
@@ -229,6 +230,25 @@ describe('the same invalid values refused from both languages, in the same words
       expect(document.history()).toEqual([]);
     });
   }
+
+  it('sim.contact: the core refuses a number not 0 or 1, a file and an entry another word', () => {
+    const document = DesignDocument.fromDesign(core, parseDesign({}));
+    for (const bad of [1.5, 2, -1]) {
+      const params = defaults();
+      params[SIM_OFFSETS['sim.contact']] = bad;
+      expect(refusal(params)).toMatch(/^sim\.contact: .*, must be an integer in \[0, 1\]$/);
+    }
+    const words = 'expected "stop" or "settle"';
+    for (const bad of ['bounce', 1, null]) {
+      const inFile = inputRefusal(() => parseDesign({ sim: { contact: bad } }));
+      expect(inFile.message).toBe(`sim.contact: ${words}, got ${JSON.stringify(bad)}`);
+      const inEntry = inputRefusal(() =>
+        document.commit([{ op: 'params', set: { 'sim.contact': bad } }]),
+      );
+      expect(inEntry.message).toBe(`edit.set["sim.contact"]: ${words}, got ${JSON.stringify(bad)}`);
+    }
+    expect(document.history()).toEqual([]);
+  });
 
   it('a value refused by both reads the same in both (the range and the number)', () => {
     const params = defaults();
