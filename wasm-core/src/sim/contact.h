@@ -40,7 +40,7 @@
 namespace hedgehog {
 
 constexpr double kContactMargin = 1e-3;   // m: speculative contacts this far above a surface
-constexpr double kSideTolerance = 5e-4;   // m: within this of a triangle's plane, its upper side
+constexpr double kSideTolerance = 5e-4;   // m: within this of a triangle's plane, its front
 constexpr double kSkin = 1e-6;            // m: the projection leaves contacts this far above
 constexpr double kBounceSpeed = 0.05;     // m/s: slower approaches do not bounce
 constexpr int kVelocityIterations = 24;

@@ -4,10 +4,11 @@
 //   centroids along the longest axis of the centroids' box (std::nth_element), down to
 //   kLeafTriangles per leaf; nodes in one array, a node's two children next to each other.
 //   Build O(n log n), a query visits the nodes whose box meets the query box.
-//   Why no library: the one query needed (triangles whose box meets a small box, a hull point's
-//   motion in one step) is some 100 lines; the Debian toolchain builds the core from its own
-//   sources plus Eigen, and a BVH library (embree, nanoflann, bvh) would bring SIMD kernels or
-//   a k-d tree for points, neither of which fits a WebAssembly build of 10^5 triangles.
+//   Why no library: the one query the solver needs (the triangles whose box meets a small
+//   box, a body's motion in one step) is some hundred lines, and the core builds from its own
+//   sources and Eigen with Debian's Emscripten; BVH libraries bring SIMD ray kernels (embree)
+//   or point k-d trees (nanoflann), neither of which is this query nor builds for
+//   WebAssembly as is.
 #pragma once
 
 #include <cstdint>
