@@ -6,6 +6,7 @@
 // input (exit 2, the key path, nothing written).
 import { existsSync, readFileSync, truncateSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { validateBytes } from 'gltf-validator';
 import { beforeAll, describe, expect, it } from 'vitest';
 
 import { packageRoot } from '../../web/core/load-node.js';
@@ -143,6 +144,26 @@ describe('hedgehog scene with a set', () => {
     }
     expect(onTable).toBeGreaterThan(0);
     expect(onTable).toBeLessThan(result.objects.length);
+  });
+
+  it('the .glb draws the set as a static node after the objects, and is valid', async () => {
+    const run = hedgehog('scene', file('scene.json'), '-o', file('out.glb'));
+    expect(run.status).toBe(0);
+    const bytes = new Uint8Array(readFileSync(file('out.glb')));
+    const report = await validateBytes(bytes);
+    expect(report.issues.numErrors).toBe(0);
+    // The JSON chunk: after the 12-byte header, its length, its type, the text.
+    const length = new DataView(bytes.buffer).getUint32(12, true);
+    const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + length)));
+    expect(json.nodes).toHaveLength(11);
+    const set = json.nodes[10];
+    expect(set.name).toBe('set');
+    expect(set.translation).toBeUndefined();
+    const position = json.accessors[json.meshes[set.mesh].primitives[0].attributes.POSITION];
+    expect(position.count).toBe(8);
+    expect(position.max[1]).toBeCloseTo(TOP, 6);
+    expect(json.scenes[0].nodes).toContain(10);
+    for (const c of json.animations[0].channels) expect(c.target.node).toBeLessThan(10);
   });
 
   it('contact "stop" ends every object at its first contact, with the ground', () => {

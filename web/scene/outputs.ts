@@ -97,5 +97,6 @@ export function sceneResultGlb(run: SceneRun): Uint8Array {
       release: draw.release,
       trajectory,
     })),
+    run.prepared.set,
   );
 }

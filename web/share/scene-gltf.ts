@@ -3,7 +3,8 @@
 // (LINEAR, one key per frame at the scene's fps, in scene time) and its scale (STEP): the
 // object is held at its release pose with scale 0 until it is released, then has its size
 // (body.meshScale) and falls; after its last frame it stays where it landed (glTF holds a
-// sampler's last value). One animation holds every object.
+// sampler's last value). One animation holds every object. A scene's set is one more mesh and
+// node, static, after the objects.
 import type { Frame, Trajectory } from '../design/trajectory.js';
 import type { ExportMesh } from './gltf-binary.js';
 import { bodyMaterial, GLTF_ASSET, GltfBuffer, placeholderMesh } from './gltf-binary.js';
@@ -77,6 +78,7 @@ export function sceneToGlb(
   name: string,
   designs: readonly SceneGlbDesign[],
   objects: readonly SceneGlbObject[],
+  set: ExportMesh | null = null,
 ): Uint8Array {
   const buffer = new GltfBuffer();
   const meshes = designs.map((d, j) => ({
@@ -112,6 +114,11 @@ export function sceneToGlb(
       scale: scales.slice(0, 3),
     });
   });
+  if (set) {
+    materials.push(bodyMaterial('set', [0.6, 0.6, 0.58, 1]));
+    meshes.push({ name: 'set', primitives: [buffer.addMesh(set, materials.length - 1)] });
+    nodes.push({ name: 'set', mesh: meshes.length - 1 });
+  }
   return buffer.toGlb({
     asset: GLTF_ASSET,
     scene: 0,
