@@ -50,9 +50,7 @@ describe('the contact keys', () => {
     expect(refusal(() => parseDesign(fileWith({ friction: -0.1 }))).message).toContain(
       'sim.friction: -0.1 is out of range, must be in [0, 10]',
     );
-    expect(refusal(() => parseDesign(fileWith({ restitution: 1.5 }))).path).toBe(
-      'sim.restitution',
-    );
+    expect(refusal(() => parseDesign(fileWith({ restitution: 1.5 }))).path).toBe('sim.restitution');
   });
 
   it('a params entry sets them, packs them and says so in the history', () => {
