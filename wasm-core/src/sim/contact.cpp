@@ -163,9 +163,12 @@ ContactReport ContactSolver::resolve(const BodyParams& body, const State& before
   for (Contact& c : contacts_) {
     c.r = rot * hull_.points[std::size_t(c.point)];
     const Mat3 rx = cross_matrix(c.r);
-    c.k = mass_inv - rx * inertia_inv * rx;
-    c.k_n = c.normal.dot(c.k * c.normal);
+    const Mat3 k = mass_inv - rx * inertia_inv * rx;
+    c.k_n = c.normal.dot(k * c.normal);
     tangents(c.normal, c.t1, c.t2);
+    Eigen::Matrix2d kt;
+    kt << c.t1.dot(k * c.t1), c.t1.dot(k * c.t2), c.t2.dot(k * c.t1), c.t2.dot(k * c.t2);
+    c.kt_inv = kt.inverse();
     const double vn = c.normal.dot(v + w.cross(c.r));
     const bool bounce = e > 0 && vn < -kBounceSpeed && c.gap + vn * h < 0;
     c.target = bounce ? -e * vn : (c.gap > 0 ? -c.gap / h : 0.0);
@@ -174,30 +177,34 @@ ContactReport ContactSolver::resolve(const BodyParams& body, const State& before
     v += mass_inv * impulse;
     w += inertia_inv * c.r.cross(impulse);
   };
+  // Sweeps until no impulse changes by more than kImpulseTolerance of the impulse gravity
+  // gives the body in one step (or kVelocityIterations sweeps).
+  const double settled = kImpulseTolerance * body.mass * std::max(body.gravity.norm(), 1.0) * h;
   for (int it = 0; it < kVelocityIterations; ++it) {
+    double largest = 0;
     for (Contact& c : contacts_) {
       // Friction first, bounded by the normal impulse of the previous sweep.
       if (mu > 0 && c.lambda_n > 0) {
         const Vec3 u = v + w.cross(c.r);
         const Eigen::Vector2d ut(c.t1.dot(u), c.t2.dot(u));
-        Eigen::Matrix2d kt;
-        kt << c.t1.dot(c.k * c.t1), c.t1.dot(c.k * c.t2), c.t2.dot(c.k * c.t1),
-            c.t2.dot(c.k * c.t2);
         const Eigen::Vector2d old(c.lambda_t1, c.lambda_t2);
-        Eigen::Vector2d next = old - kt.inverse() * ut;
+        Eigen::Vector2d next = old - c.kt_inv * ut;
         const double limit = mu * c.lambda_n;
         if (next.norm() > limit) next *= limit / next.norm();
         const Eigen::Vector2d d = next - old;
         c.lambda_t1 = next[0];
         c.lambda_t2 = next[1];
         apply(c, d[0] * c.t1 + d[1] * c.t2);
+        largest = std::max(largest, d.norm());
       }
       const double vn = c.normal.dot(v + w.cross(c.r));
       const double next = std::max(0.0, c.lambda_n + (c.target - vn) / c.k_n);
       const double d = next - c.lambda_n;
       c.lambda_n = next;
       if (d != 0) apply(c, d * c.normal);
+      largest = std::max(largest, std::abs(d));
     }
+    if (largest <= settled) break;
   }
   after.v = v;
   after.w = rot.transpose() * w;

@@ -14,7 +14,8 @@
 //      solid through its underside.
 //      Per hull point the deepest surface and up to two more whose normals differ (a corner)
 //      are kept.
-//   2. Velocity (sequential impulses, kVelocityIterations sweeps): each contact's normal
+//   2. Velocity (sequential impulses, at most kVelocityIterations sweeps, fewer once a sweep
+//      changes no impulse by more than kImpulseTolerance m |g| h): each contact's normal
 //      impulse lambda_n >= 0 makes the point's normal velocity at least its target: -e v_n
 //      for an approach faster than kBounceSpeed (e = sim.restitution), else 0, and for a
 //      point still above the surface by gap > 0, -gap / h (it may close the gap in the next
@@ -44,6 +45,7 @@ constexpr double kSideTolerance = 5e-4;   // m: within this of a triangle's plan
 constexpr double kSkin = 1e-6;            // m: the projection leaves contacts this far above
 constexpr double kBounceSpeed = 0.05;     // m/s: slower approaches do not bounce
 constexpr int kVelocityIterations = 24;
+constexpr double kImpulseTolerance = 1e-4;  // of m |g| h: a sweep changing less ends the solve
 constexpr int kPositionIterations = 8;
 constexpr double kTouching = 1e-4;        // m: a contact this close after the step touches
 
@@ -92,8 +94,8 @@ class ContactSolver {
     Vec3 on_plane = Vec3::Zero();  // a point of the surface's plane
     double gap = 0;                // signed height above the plane at detection
     Vec3 r = Vec3::Zero();         // world lever arm R p
-    Mat3 k = Mat3::Zero();         // the point's inverse effective mass, world
-    double k_n = 0;                // n . k n
+    double k_n = 0;                // n . K n, K the point's inverse effective mass (world)
+    Eigen::Matrix2d kt_inv = Eigen::Matrix2d::Identity();  // (K in the tangent plane)^-1
     Vec3 t1 = Vec3::UnitX(), t2 = Vec3::UnitZ();  // tangent basis
     double target = 0;             // normal velocity target
     double lambda_n = 0;
