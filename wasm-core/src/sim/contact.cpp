@@ -222,7 +222,7 @@ ContactReport ContactSolver::resolve(const BodyParams& body, const State& before
 }
 
 // Gauss-Seidel sweeps over the contacts at the pose y, each moving the body by the
-// pseudo-impulse that lifts its point to kSkin above its plane; within a sweep the points
+// pseudo-impulse that lifts its point, where it is below its plane, to kSkin above it; within a sweep the points
 // move by the linearised motion (dx + theta x r), the pose is turned once per sweep.
 void ContactSolver::project(const BodyParams& body, State& y) {
   for (int it = 0; it < kPositionIterations; ++it) {
@@ -234,7 +234,7 @@ void ContactSolver::project(const BodyParams& body, State& y) {
     for (const Contact& c : contacts_) {
       const Vec3 r = rot * hull_.points[std::size_t(c.point)];
       const double gap = c.normal.dot(y.x + r + dx + theta.cross(r) - c.on_plane);
-      if (gap >= kSkin) continue;
+      if (gap >= 0) continue;  // not below: left as it is (a point below is lifted to kSkin)
       const Vec3 arm = r.cross(c.normal);
       const double k_n = c.normal.dot(mass_inv * c.normal) + arm.dot(inertia_inv * arm);
       const double lambda = (kSkin - gap) / k_n;

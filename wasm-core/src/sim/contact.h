@@ -25,8 +25,8 @@
 //      (world) changes v by R (m 1 + A)^-1 R^T J and the world angular velocity by
 //      R (I + B)^-1 R^T (r x J): the body with the air it carries (rigid_body.h).
 //   3. Position (projection, no velocity change): Gauss-Seidel sweeps that move and turn the
-//      body, with the same inverse masses, until every contact's point is kSkin above its
-//      surface (or kPositionIterations sweeps), so no hull point ends a step below a surface
+//      body, with the same inverse masses, lifting each contact's point that is below its
+//      surface to kSkin above it, until a sweep finds none below (or kPositionIterations), so no hull point ends a step below a surface
 //      by more than the projection's residual (far under 1 mm).
 // The aerodynamic loads act throughout (they are in the free step), so wind can slide or lift
 // a body that touches. At rest: RestClock.
@@ -45,7 +45,7 @@ constexpr double kSideTolerance = 5e-4;   // m: within this of a triangle's plan
 constexpr double kSkin = 1e-6;            // m: the projection leaves contacts this far above
 constexpr double kBounceSpeed = 0.05;     // m/s: slower approaches do not bounce
 constexpr int kVelocityIterations = 24;
-constexpr double kImpulseTolerance = 1e-4;  // of m |g| h: a sweep changing less ends the solve
+constexpr double kImpulseTolerance = 1e-2;  // of m |g| h: a sweep changing less ends the solve
 constexpr int kPositionIterations = 8;
 constexpr double kTouching = 1e-4;        // m: a contact this close after the step touches
 
