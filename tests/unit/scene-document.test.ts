@@ -160,8 +160,7 @@ describe('a scene link', () => {
     const decoded = decodeSceneLink(sceneLinkUrl('https://example.org/hedgehog/', GOLDEN));
     if (!decoded.ok) throw new Error(decoded.message);
     const { designs, ...settings } = scene();
-    // The scene reader's contact and set defaults (a scene settles on the ground alone).
-    expect(decoded.content.settings).toEqual({ ...settings, contact: 'settle', set: null });
+    expect(decoded.content.settings).toEqual(settings);
     expect(decoded.content.designs.map((d) => d.weight)).toEqual([3, 1]);
     decoded.content.designs.forEach((d, j) => {
       const inner = decodeLink(d.link);

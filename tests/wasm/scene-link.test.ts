@@ -57,13 +57,7 @@ describe('scene links over the core', () => {
 
     const decoded = decodeSceneLink(url);
     if (!decoded.ok) throw new Error(decoded.message);
-    // With the scene reader's contact and set defaults (the editor's file does not carry them).
-    expect(decoded.content.settings).toEqual({
-      ...file,
-      designs: undefined,
-      contact: 'settle',
-      set: null,
-    });
+    expect(decoded.content.settings).toEqual({ ...file, designs: undefined });
     for (const [j, entry] of decoded.content.designs.entries()) {
       expect(entry.weight).toBe(j + 1);
       const inner = decodeLink(entry.link);

@@ -85,7 +85,12 @@ function decodeOrThrow(input: unknown): SceneLinkContent {
     ...settings,
     designs: designs.map((d) => ({ design: {}, weight: d.weight, material: d.material })),
   });
-  const { designs: checked, ...rest } = scene;
+  // contact and set are left to the scene file for now: the editor's scene (scene-document.ts)
+  // does not carry them yet, so a link opens with the reader's defaults (settling, no set).
+  const { designs: checked, ...read } = scene;
+  const rest: Omit<typeof read, 'contact' | 'set'> & Partial<typeof read> = { ...read };
+  delete rest.contact;
+  delete rest.set;
   return {
     settings: { ...rest, format: 'hedgehog-scene', version: 1 },
     designs: designs.map((d, j) => ({
