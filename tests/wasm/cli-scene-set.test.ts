@@ -112,6 +112,8 @@ beforeAll(() => {
   writeFileSync(file('table.obj'), tableObj());
   writeFileSync(file('scene.json'), JSON.stringify(sceneFile()));
   writeFileSync(file('stop.json'), JSON.stringify(sceneFile({ contact: 'stop' })));
+  const small = sceneFile({ contact: 'stop', count: 4, duration: 2 });
+  writeFileSync(file('small.json'), JSON.stringify(small));
 });
 
 describe('hedgehog scene with a set', () => {
@@ -164,6 +166,23 @@ describe('hedgehog scene with a set', () => {
     expect(position.max[1]).toBeCloseTo(TOP, 6);
     expect(json.scenes[0].nodes).toContain(10);
     for (const c of json.animations[0].channels) expect(c.target.node).toBeLessThan(10);
+  });
+
+  it('the .glb shards of a scene with a set merge to its whole .glb, the set node once', () => {
+    const whole = hedgehog('scene', file('small.json'), '-o', file('small.glb'), '--threads', '1');
+    expect(whole.status).toBe(0);
+    const parts = [1, 2].map((i) => {
+      const part = file(`small-${i}.glb`);
+      const run = hedgehog('scene', file('small.json'), '--shard', `${i}/2`, '-o', part);
+      expect(run.status).toBe(0);
+      return part;
+    });
+    const merged = hedgehog('merge', ...parts, '-o', file('small-merged.glb'));
+    expect(merged.stderr).toBe('');
+    expect(merged.status).toBe(0);
+    expect(readFileSync(file('small-merged.glb')).equals(readFileSync(file('small.glb')))).toBe(
+      true,
+    );
   });
 
   it('contact "stop" ends every object at its first contact, with the ground', () => {

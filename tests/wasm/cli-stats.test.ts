@@ -7,6 +7,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 
 import { motionStats } from '../../web/design/stats.js';
 import type { Trajectory } from '../../web/design/trajectory.js';
+import type { Design } from '../../web/design/types.js';
 import { cliSandbox } from './cli-runner.js';
 
 const { file, hedgehog } = cliSandbox('hedgehog-stats-');
@@ -39,9 +40,13 @@ describe('hedgehog stats', () => {
       'turns',
       'landing',
       'regime',
+      'reynolds',
+      'inertia_ratio',
+      'model_note',
     ]);
     const trajectory: Trajectory = json(hedgehog('simulate', file('leaf.json')));
-    expect(stats).toEqual(motionStats(trajectory));
+    expect(stats).toEqual(motionStats(trajectory, leaf as unknown as Design));
+    expect(stats.reynolds).toBeGreaterThan(0);
     // And directly from the frames, for the keys that are read off them.
     const first = trajectory.frames[0];
     const last = trajectory.frames[trajectory.frames.length - 1];

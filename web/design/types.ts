@@ -106,8 +106,22 @@ export interface Air extends UnknownKeys {
   rotationalDrag: Vec3;
   /** c_R per body axis, m³, ≥ 0 (rotational lift, model.md; 0 turns it off). */
   rotationalLift: Vec3;
+  /**
+   * The rotational lift's aerodynamic centre per body axis, m (a quarter of the mean chord
+   * across the axis; 0: at the centre of mass). docs/physics.md.
+   */
+  rotationalLiftArm: Vec3;
   /** Gusts on top of the mean wind (intensity 0: steady). */
   gust: Gust;
+  /** The surface panels of the rotation coupling (none: off; docs/physics.md). */
+  surface: Surface;
+}
+
+export interface Surface extends UnknownKeys {
+  /** At most 16 rows [x, y, z, a·n_x, a·n_y, a·n_z]: body-frame position (m), area vector (m²). */
+  panels: number[][];
+  /** 1: a closed solid's panels, felt on their windward side only; 0: a thin shell's. */
+  oneSided: number;
 }
 
 export interface InitialState extends UnknownKeys {

@@ -14,7 +14,12 @@ import { motionStats } from '../design/stats.js';
 import { PRESET_NAMES } from '../engine/preset-library.js';
 import { Playback } from '../preview/playback.js';
 import { transportBar } from '../preview/playback-controls.js';
-import { sceneResultCsv, sceneResultGlb, sceneResultJson } from '../scene/outputs.js';
+import {
+  sceneResultCsv,
+  sceneResultGlb,
+  sceneResultJson,
+  sceneResultUsdaChunks,
+} from '../scene/outputs.js';
 import type { SceneRun } from '../scene/run.js';
 import type { SceneFile, SceneFileDesign } from '../scene/scene-document.js';
 import { SceneDocument, sceneFileJson, withValue } from '../scene/scene-document.js';
@@ -22,6 +27,7 @@ import { openedDesignFiles } from '../scene/design-files.js';
 import type { DesignFiles } from '../scene/validate.js';
 import { parseScene } from '../scene/validate.js';
 import { originFingerprint } from '../share/link.js';
+import { usdzEntryName, usdzPackage } from '../share/usdz.js';
 import {
   decodeSceneLink,
   encodeSceneLink,
@@ -110,6 +116,8 @@ export class SceneMode {
   private readonly toggle: HTMLButtonElement;
   private readonly transport: HTMLElement;
   private lastTick = 0;
+  /** Whether the first use's design is on its way (so that a second toggle adds none). */
+  private startingWithCurrent = false;
 
   constructor(
     private readonly app: App,
@@ -201,8 +209,10 @@ export class SceneMode {
     if (on) {
       this.app.playback.playing = false;
       this.view.view.markDirty();
-      if (this.doc.file.designs.length > 0 && this.runFile !== this.doc.committed)
-        void this.simulate();
+      // First use: a scene without designs starts with the design open in the editor (the
+      // default settings: 40 bodies from a box over the ground), simulated and played.
+      if (this.doc.file.designs.length === 0) void this.startWithCurrent();
+      else if (this.runFile !== this.doc.committed) void this.simulate();
     } else {
       this.playback.playing = false;
       this.app.preview.view.markDirty();
@@ -246,6 +256,16 @@ export class SceneMode {
     } else if (file.designs.length === 0) {
       this.pool.cancel();
       this.showRun(null, file);
+    }
+  }
+
+  private async startWithCurrent(): Promise<void> {
+    if (this.startingWithCurrent) return;
+    this.startingWithCurrent = true;
+    try {
+      if (this.doc.file.designs.length === 0) await this.addCurrent();
+    } finally {
+      this.startingWithCurrent = false;
     }
   }
 
@@ -442,13 +462,21 @@ export class SceneMode {
     return (await this.simulate()) ? this.run : null;
   }
 
-  async exportScene(kind: 'glb' | 'json' | 'csv'): Promise<void> {
+  async exportScene(kind: 'glb' | 'json' | 'csv' | 'usda' | 'usdz'): Promise<void> {
     const run = await this.currentRun();
     if (!run) return;
     const stem = fileStem(this.doc.committed.name, 'scene');
     try {
       if (kind === 'glb') download(`${stem}.glb`, sceneResultGlb(run), 'model/gltf-binary');
-      else if (kind === 'json')
+      else if (kind === 'usda')
+        download(
+          `${stem}.usda`,
+          new Blob([...sceneResultUsdaChunks(run)], { type: 'model/vnd.usda' }),
+        );
+      else if (kind === 'usdz') {
+        const layer = new TextEncoder().encode([...sceneResultUsdaChunks(run)].join(''));
+        download(`${stem}.usdz`, usdzPackage(usdzEntryName(stem), layer), 'model/vnd.usdz+zip');
+      } else if (kind === 'json')
         download(`${stem}.scene-result.json`, sceneResultJson(run), 'application/json');
       else download(`${stem}.csv`, sceneResultCsv(run), 'text/csv');
     } catch (error) {
@@ -640,6 +668,18 @@ export class SceneMode {
         'Export scene (.glb)',
         'Every body animated, one node per object',
         () => void this.exportScene('glb'),
+      ),
+      item(
+        'scene-export-usdz',
+        'Export scene (.usdz)',
+        'Every body animated as USD (Houdini, Maya, Omniverse, Unreal): an Xform per object, a prototype per design',
+        () => void this.exportScene('usdz'),
+      ),
+      item(
+        'scene-export-usda',
+        'Export scene (.usda)',
+        'The same USD stage as text',
+        () => void this.exportScene('usda'),
       ),
       item(
         'scene-export-json',
