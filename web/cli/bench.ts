@@ -16,26 +16,11 @@ import { ensembleWorlds } from '../explore/ensemble-worlds.js';
 import { simulateRaw } from '../engine/simulation.js';
 import { parseArgs } from './args.js';
 import { publicAssets, writeOutput } from './io.js';
+import { median, round, time } from './bench-timing.js';
+import { linkBenchFigures } from './link-bench.js';
+import { meshBenchFigures } from './mesh-bench.js';
 import { sceneBenchFigures } from './scene-bench.js';
 import { steerBenchFigures } from '../steer/steer-bench.js';
-
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  const mid = s.length >> 1;
-  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
-}
-
-/** Median wall time of `runs` calls in ms, after `warmup` untimed calls. */
-function time(work: () => void, runs = 20, warmup = 2): number {
-  for (let i = 0; i < warmup; i++) work();
-  const samples: number[] = [];
-  for (let i = 0; i < runs; i++) {
-    const start = performance.now();
-    work();
-    samples.push(performance.now() - start);
-  }
-  return median(samples);
-}
 
 /** Like time(), with fresh input made (untimed) before every run. */
 function timeEach<T>(make: () => T, work: (input: T) => void, runs = 20, warmup = 2): number {
@@ -75,8 +60,6 @@ function shEvalNs(core: HedgehogCore, degree: number, count: number, definition:
     wasm._free(outPtr);
   }
 }
-
-const round = (x: number, digits = 4) => Number(x.toPrecision(digits));
 
 /**
  * The leaf with every term beyond OmniAD (targets.md simulate_full_ms): added mass and
@@ -209,6 +192,29 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     ),
   );
 
+  // The two side by side on the same fresh fields and the same spreads, interleaved so that a
+  // busy machine slows both alike: the worlds cost no more than runEnsemble's falls.
+  const pair = { mine: [] as number[], cli: [] as number[] };
+  const spread = { tilt: 15, spin: 1, throw: 0.3 };
+  for (let k = 0; k < 22; k++) {
+    const design = freshLeaf();
+    let start = performance.now();
+    ensembleWorlds(
+      core,
+      { design, contactVertices: vertices ?? null },
+      { count: 32, seed: 1, spread: { ...spread, gusts: true } },
+    );
+    if (k >= 2) pair.mine.push(performance.now() - start);
+    start = performance.now();
+    runEnsemble(core, design, {
+      count: 32,
+      seed: 1,
+      spread,
+      simulate: { contactVertices: vertices },
+    });
+    if (k >= 2) pair.cli.push(performance.now() - start);
+  }
+
   const sceneFigures = await sceneBenchFigures(core);
   const steerFigures = await steerBenchFigures(core, publicAssets);
 
@@ -235,6 +241,9 @@ export async function benchFigures(core: HedgehogCore): Promise<Record<string, u
     ensemble_ms: round(ensembleMs),
     ensemble_baseline_ms: round(32 * simulateMs),
     ensemble_editor_ms: round(ensembleEditorMs),
+    ensemble_editor_ratio: round(median(pair.mine) / median(pair.cli)),
+    ...linkBenchFigures(leaf),
+    ...meshBenchFigures(core),
     ...sceneFigures,
     ...steerFigures,
     wasm_kb_gz: round(gzipSync(wasm, { level: 9 }).length / 1024),
