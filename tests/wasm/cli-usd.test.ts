@@ -151,6 +151,41 @@ describe('the scene as USD, read by usd-core', () => {
     expectStage(report);
   });
 
+  it("a scene's set is written at /Scene/Set in scene coordinates", (ctx) => {
+    needsUsd(ctx);
+    // A 2 × 0.1 × 1 m slab in a z-up file, scaled by 2: in the scene 4 m wide, 0.2 m high.
+    const v = [];
+    for (let k = 0; k < 8; k++)
+      v.push(`v ${k & 1 ? 1 : -1} ${k & 2 ? 0.5 : -0.5} ${k & 4 ? 0.1 : 0}`);
+    const faces = ['1 3 4 2', '5 6 8 7', '1 2 6 5', '3 7 8 4', '1 5 7 3', '2 4 8 6'];
+    writeFileSync(file('slab.obj'), [...v, ...faces.map((f) => `f ${f}`)].join('\n') + '\n');
+    const scene = JSON.parse(readFileSync(file('scene.json'), 'utf8'));
+    const withSet = {
+      ...scene,
+      count: 2,
+      release: [0, 0.5],
+      duration: 1,
+      set: { mesh: 'slab.obj', scale: 2, up: 'z' },
+    };
+    writeFileSync(file('set-scene.json'), JSON.stringify(withSet));
+    for (const out of ['set.json', 'set.usda']) {
+      const run = hedgehog('scene', file('set-scene.json'), '-o', file(out), '--threads', '1');
+      expect(run.stderr).toBe('');
+      expect(run.status).toBe(0);
+    }
+    const report = usdReport(file('set.usda'), file('set.json'));
+    expect(report.set).toBe(true);
+    expect(report.setMesh).toEqual({
+      points: 8,
+      faces: 12,
+      extent: [
+        [-2, 0, -1],
+        [2, 0.2, 1],
+      ],
+    });
+    expect(report.validationErrors).toEqual([]);
+  });
+
   it('a set mesh is written at /Scene/Set', (ctx) => {
     needsUsd(ctx);
     // A 4 m square table top at 0.8 m, as a scene result with a set would hand it over.

@@ -13,7 +13,7 @@ import { dirname, relative, resolve, sep } from 'node:path';
 
 import type { HedgehogCore } from '../core/core.js';
 import type { ShardRecord } from '../share/scene-outputs.js';
-import { mergeSceneGlbs, readGlb } from '../share/scene-gltf-merge.js';
+import { mergeSceneGlbs, readGlb, setNodes } from '../share/scene-gltf-merge.js';
 import type { GlbFile } from '../share/scene-gltf-merge.js';
 import { parseLayerHeader, rootLayer } from '../share/scene-usd.js';
 import { parseArgs, stringOption, UsageError } from './args.js';
@@ -193,8 +193,9 @@ function mergeGlb(paths: readonly string[], out: string): Promise<void> {
     const record: unknown = file.json.asset?.extras?.hedgehogShard;
     if (!isShardRecord(record)) throw notAShard(path, 'a whole scene, or no shard record');
     const expected = shardIndices(record, record.count).length;
-    if (file.json.nodes?.length !== expected) {
-      throw notAShard(path, `${file.json.nodes?.length ?? 0} nodes, not its ${expected} objects`);
+    const objects = (file.json.nodes?.length ?? 0) - setNodes(file.json).length;
+    if (objects !== expected) {
+      throw notAShard(path, `${objects} object nodes, not its ${expected} objects`);
     }
     return { path, record, file };
   });

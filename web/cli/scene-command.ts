@@ -1,16 +1,19 @@
 // `hedgehog scene scene.json [-o out.glb|out.json|out.csv|out.usda|out.usdz] [--threads N]
 // [--shard i/n]` (formats.md "New commands", "Contact, sets, USD, shards"): the scene read and
-// checked in full (designs named by file are read relative to the scene file), the output
-// opened (a path that cannot be written is bad input, found before any fall runs), its
-// objects (a shard's: shard.ts) simulated on N worker threads (default: every core; 1: in
-// this thread), and then the output written chunk by chunk to a temporary file renamed into
-// place at the end (output-file.ts). A progress line goes to stderr when it is a terminal;
-// keys the scene format does not know are reported there and ignored.
-import { readFileSync } from 'node:fs';
+// checked in full (designs named by file are read relative to the scene file, and so is its
+// set mesh: scene/set-mesh.ts), the output opened (a path that cannot be written is bad input,
+// found before any fall runs), its objects (a shard's: shard.ts) simulated on N worker threads
+// (default: every core; 1: in this thread), and then the output written chunk by chunk to a
+// temporary file renamed into place at the end (output-file.ts). A progress line goes to
+// stderr when it is a terminal; keys the scene format does not know are reported there and
+// ignored.
+import { readFileSync, statSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { basename, dirname, resolve } from 'node:path';
 
-import type { HedgehogCore } from '../core/core.js';
+import type { HedgehogCore, TriangleMesh } from '../core/core.js';
+import { fail } from '../design/readers.js';
+import { MAX_IMPORT_BYTES } from '../engine/mesh-import.js';
 import type { ShardRecord } from '../share/scene-outputs.js';
 import {
   sceneResultCsvChunks,
@@ -19,6 +22,8 @@ import {
   sceneResultUsdaChunks,
 } from '../share/scene-outputs.js';
 import type { SceneRun } from '../scene/run.js';
+import type { Scene } from '../scene/scene.js';
+import { sceneSetMesh } from '../scene/set-mesh.js';
 import { inThreadRunner, prepareScene, runScene } from '../scene/run.js';
 import { parseSceneText } from '../scene/validate.js';
 import type { DesignFiles } from '../scene/validate.js';
@@ -68,6 +73,29 @@ function filesBeside(scenePath: string): DesignFiles {
   };
 }
 
+/** The scene's set mesh read from beside the scene file (null: it has none). */
+function setBeside(scenePath: string, scene: Scene): TriangleMesh | null {
+  if (!scene.set) return null;
+  const file = resolve(dirname(resolve(scenePath)), scene.set.mesh);
+  let bytes: Uint8Array;
+  try {
+    const size = statSync(file).size;
+    if (size > MAX_IMPORT_BYTES) {
+      fail(
+        'set.mesh',
+        `${scene.set.mesh}: the file is larger than ${MAX_IMPORT_BYTES / 2 ** 20} MB`,
+      );
+    }
+    bytes = readFileSync(file);
+  } catch (error) {
+    const code = (error as NodeJS.ErrnoException).code;
+    if (!code) throw error;
+    const reason = code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'a folder' : code;
+    fail('set.mesh', `${scene.set.mesh}: ${reason} (${file})`);
+  }
+  return sceneSetMesh(scene, scene.set, bytes);
+}
+
 /** A progress line on stderr, rewritten in place (only where stderr is a terminal). */
 function progressLine(): ((done: number, total: number) => void) | undefined {
   if (!process.stderr.isTTY) return undefined;
@@ -84,6 +112,7 @@ function writeRun(
   run: SceneRun,
   shard: ShardRecord | undefined,
 ): void {
+  const set = run.prepared.set; // in scene coordinates (scene/set-mesh.ts)
   switch (format) {
     case 'json':
       for (const chunk of sceneResultJsonChunks(run, shard)) output.write(chunk);
@@ -95,11 +124,11 @@ function writeRun(
       output.write(sceneResultGlb(run, shard));
       return;
     case 'usda':
-      for (const chunk of sceneResultUsdaChunks(run, { shard })) output.write(chunk);
+      for (const chunk of sceneResultUsdaChunks(run, { shard, set })) output.write(chunk);
       return;
     case 'usdz': {
       const stem = basename(output.path ?? 'scene').replace(/\.usdz$/i, '');
-      writeUsdz(output, usdzEntryName(stem), sceneResultUsdaChunks(run, { shard }));
+      writeUsdz(output, usdzEntryName(stem), sceneResultUsdaChunks(run, { shard, set }));
       return;
     }
   }
@@ -126,8 +155,9 @@ export async function sceneCommand(core: HedgehogCore, argv: string[]): Promise<
     );
   }
   for (const key of ignored) process.stderr.write(`hedgehog scene: ${key}: unknown key, ignored\n`);
+  const set = setBeside(path, scene);
   await withOutput(out, async (output) => {
-    const prepared = await prepareScene(core, publicAssets, scene);
+    const prepared = await prepareScene(core, publicAssets, scene, set);
     for (const note of prepared.notes) process.stderr.write(`hedgehog scene: ${note}\n`);
     const runner = threads === 1 ? inThreadRunner(core, prepared) : workerRunner(prepared, threads);
     const indices = choice ? shardIndices(choice, scene.count) : undefined;

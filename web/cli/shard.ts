@@ -40,14 +40,24 @@ export function shardIndices(choice: ShardChoice, count: number): number[] {
   return indices;
 }
 
+/** An array's bytes as they are in memory. */
+function bytesOf(array: ArrayBufferView): Uint8Array {
+  return new Uint8Array(array.buffer, array.byteOffset, array.byteLength);
+}
+
 /**
  * The scene's fingerprint: SHA-256 (first 128 bits, hex) of the prepared scene (every setting
- * and every design as opened, with its history) and its designs' materials. Two runs of one
- * scene file, or of files that mean the same scene, have the same fingerprint.
+ * and every design as opened, with its history), its designs' materials and its set's
+ * triangles in scene coordinates (the set file names a mesh whose bytes may change). Two runs
+ * of one scene file, or of files that mean the same scene, have the same fingerprint.
  */
 export function sceneFingerprint(prepared: PreparedScene): string {
   const text = JSON.stringify({ scene: prepared.scene, kinds: prepared.kinds });
-  return createHash('sha256').update(text).digest('hex').slice(0, 32);
+  const hash = createHash('sha256').update(text);
+  if (prepared.set) {
+    hash.update(bytesOf(prepared.set.vertices)).update(bytesOf(prepared.set.triangles));
+  }
+  return hash.digest('hex').slice(0, 32);
 }
 
 /** The record a shard's output carries. */

@@ -35,7 +35,7 @@ const SECTION_KEYS: Readonly<Record<string, Order>> = {
     'surface',
   ],
   initial: ['position', 'orientation', 'velocity', 'angularVelocity'],
-  sim: ['duration', 'dt', 'fps', 'ground', 'start'],
+  sim: ['duration', 'dt', 'fps', 'ground', 'start', 'contact', 'friction', 'restitution'],
   fit: ['prior'],
   force: ['coefficients'],
   torque: ['coefficients'],

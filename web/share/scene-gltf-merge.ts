@@ -6,7 +6,7 @@
 import { FLOAT, GltfBuffer, UNSIGNED_INT } from './gltf-binary.js';
 
 /* eslint-disable @typescript-eslint/no-explicit-any -- glTF JSON as read from a file */
-type Json = Record<string, any>;
+export type Json = Record<string, any>;
 
 export interface GlbFile {
   json: Json;
@@ -71,10 +71,15 @@ class AccessorCopier {
   }
 }
 
+/** The nodes of a scene .glb that are its set (sceneToGlb marks them), not objects. */
+export function setNodes(json: Json): Json[] {
+  return (json.nodes ?? []).filter((node: Json) => node.extras?.hedgehogSet === true);
+}
+
 /**
  * The whole scene's .glb from its shards in shard order (shard i + 1 at `shards[i]`): `count`
- * objects, object g being the ⌊g/n⌋-th node of shard g mod n. The shards' asset extras (their
- * records) are left out.
+ * objects, object g being the ⌊g/n⌋-th node of shard g mod n, then the first shard's set
+ * node where the scene has a set. The shards' asset extras (their records) are left out.
  */
 export function mergeSceneGlbs(shards: readonly GlbFile[], count: number): Uint8Array {
   const n = shards.length;
@@ -122,6 +127,7 @@ export function mergeSceneGlbs(shards: readonly GlbFile[], count: number): Uint8
     }
     nodes.push(node);
   }
+  nodes.push(...setNodes(first));
   const asset = { ...first.asset };
   delete asset.extras;
   return out.toGlb({

@@ -35,7 +35,16 @@ function objectEntry({ draw, keys, trajectory }: SceneObject) {
       rotationalLift: air.rotationalLift,
     },
     initial: keys.initial,
-    sim: { start: sim.start, duration: sim.duration, dt: sim.dt, fps: sim.fps, ground: sim.ground },
+    sim: {
+      start: sim.start,
+      duration: sim.duration,
+      dt: sim.dt,
+      fps: sim.fps,
+      ground: sim.ground,
+      contact: sim.contact,
+      friction: sim.friction,
+      restitution: sim.restitution,
+    },
     end: trajectory.end,
     frames: trajectory.frames,
   };
@@ -71,6 +80,8 @@ export function* sceneResultJsonChunks(run: SceneRun, shard?: ShardRecord): Gene
     seed: scene.seed,
     duration: scene.duration,
     fps: scene.fps,
+    contact: scene.contact,
+    set: scene.set,
     designs: scene.designs.map((d, j) => ({
       name: d.design.name,
       source: d.source,
@@ -132,6 +143,7 @@ export function sceneResultGlb(run: SceneRun, shard?: ShardRecord): Uint8Array {
       release: draw.release,
       trajectory,
     })),
+    run.prepared.set,
     shard ? { hedgehogShard: shard } : undefined,
   );
 }

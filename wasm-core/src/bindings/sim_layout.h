@@ -28,8 +28,14 @@ enum hh_sim_param {
   HH_P_SURFACE_PANELS = 64,
   HH_P_SURFACE_ONE_SIDED = 160,
   HH_P_ROTATIONAL_LIFT_ARM = 161,
-  HH_SIM_PARAMS = 164
+  HH_P_CONTACT = 164,
+  HH_P_FRICTION = 165,
+  HH_P_RESTITUTION = 166,
+  HH_SIM_PARAMS = 167
 };
+
+// sim.contact: the index of its word in the block.
+enum hh_contact { HH_CONTACT_STOP = 0, HH_CONTACT_SETTLE = 1 };
 
 enum hh_param_check {
   HH_CHECK_SCALAR = 0,
@@ -55,7 +61,7 @@ struct hh_param_field {
   const char* unit;
 };
 
-constexpr int HH_SIM_FIELD_COUNT = 24;
+constexpr int HH_SIM_FIELD_COUNT = 27;
 constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"body.mass", HH_P_MASS, 1, HH_CHECK_SCALAR, 1e-7, 1000.0, 1, "kg"},
     {"body.inertia", HH_P_INERTIA, 9, HH_CHECK_SPD, 1e-18, 1000.0, 1, "kg m^2"},
@@ -81,6 +87,9 @@ constexpr hh_param_field HH_SIM_FIELDS[HH_SIM_FIELD_COUNT] = {
     {"air.surface.panels", HH_P_SURFACE_PANELS, 96, HH_CHECK_PANELS, -1000.0, 1000.0, 1, "m, m^2"},
     {"air.surface.oneSided", HH_P_SURFACE_ONE_SIDED, 1, HH_CHECK_INTEGER, 0.0, 1.0, 1, ""},
     {"air.rotationalLiftArm", HH_P_ROTATIONAL_LIFT_ARM, 3, HH_CHECK_VECTOR, 0.0, 1000.0, 1, "m"},
+    {"sim.contact", HH_P_CONTACT, 1, HH_CHECK_INTEGER, 0.0, 1.0, 1, ""},
+    {"sim.friction", HH_P_FRICTION, 1, HH_CHECK_SCALAR, 0.0, 10.0, 1, ""},
+    {"sim.restitution", HH_P_RESTITUTION, 1, HH_CHECK_SCALAR, 0.0, 1.0, 1, ""},
 };
 
 constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
@@ -108,5 +117,8 @@ constexpr double HH_SIM_DEFAULTS[HH_SIM_PARAMS] = {
     0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,  // air.surface.panels
     0.0,  // air.surface.oneSided
     0.0, 0.0, 0.0,  // air.rotationalLiftArm
+    0.0,  // sim.contact
+    0.5,  // sim.friction
+    0.0,  // sim.restitution
 };
 #endif
