@@ -53,7 +53,8 @@ export interface PresetSpec {
  * hash that names a precomputed design's inputs (preset-library.ts), so that a design built by
  * older code is ignored: change it whenever presetDesign's results change.
  * 2: added mass and rotational lift from the mesh, rotationalLiftScale.
- * 3: the finite-span rotational lift, for solids too; the surface panels.
+ * 3: the design's new keys (air.rotationalLiftArm, air.surface); the finite body's estimates
+ *    (rotationalLiftModel "finite", surfaceScale) that imports use.
  */
 export const PRESET_CODE_VERSION = 3;
 

@@ -8,11 +8,11 @@
 // motion use from them (the inverses of m 1 + A and of I + B); call it after setting them.
 #pragma once
 
+#include <Eigen/Eigenvalues>
+
 #include "sim/gust.h"
 #include "sim/quaternion.h"
 #include "sim/surface_loads.h"
-
-#include <Eigen/Eigenvalues>
 
 namespace hedgehog {
 
